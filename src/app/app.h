@@ -1,0 +1,41 @@
+/* Application layer: the command table shared by the CLI and (later) the REPL. */
+#ifndef ANCF_APP_H
+#define ANCF_APP_H
+
+#include <stdio.h>
+
+#include "fem/scene_def.h"
+
+/* Exit statuses of every command. */
+enum { APP_OK = 0, APP_FAILED = 1, APP_BAD_INPUT = 2 };
+
+typedef struct {
+    FILE *out; /* results */
+    FILE *err; /* diagnostics */
+} app_ctx;
+
+typedef int (*app_cmd_fn)(app_ctx *ctx, int argc, char **argv);
+
+typedef struct {
+    const char *name;
+    const char *usage;
+    const char *summary;
+    app_cmd_fn fn;
+} app_command;
+
+/* Runs argv[0] as a command with its arguments; returns the exit status. Unknown commands get
+   a "did you mean" suggestion and APP_BAD_INPUT. */
+int app_dispatch(app_ctx *ctx, int argc, char **argv);
+
+/* The command table (NULL-name terminated). */
+const app_command *app_commands(void);
+
+int cmd_run(app_ctx *ctx, int argc, char **argv);
+int cmd_bench(app_ctx *ctx, int argc, char **argv);
+int cmd_reference(app_ctx *ctx, int argc, char **argv);
+int cmd_help(app_ctx *ctx, int argc, char **argv);
+
+/* The embedded default scene (scenes/cantilever-tip-load.json). */
+extern const char ancf_default_scene_json[];
+
+#endif

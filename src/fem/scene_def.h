@@ -1,0 +1,104 @@
+/* Scene definition: the plain data a scene file describes, filled by io, turned into a model by fem. */
+#ifndef ANCF_SCENE_DEF_H
+#define ANCF_SCENE_DEF_H
+
+#define ANCF_MAX_SUPPORTS 32
+#define ANCF_MAX_LOADS 64
+#define ANCF_MAX_GAUSS 10
+#define ANCF_NAME_MAX 128
+#define ANCF_TEXT_MAX 512
+
+typedef enum { ANCF_GEOM_LINE, ANCF_GEOM_ARC, ANCF_GEOM_CIRCLE } ancf_geometry_type;
+
+/* beam.geometry */
+typedef struct {
+    ancf_geometry_type type;
+    double start[2], end[2];          /* line */
+    double center[2], radius;         /* arc, circle */
+    double start_angle_deg, sweep_deg; /* arc; positive sweep counter-clockwise */
+} ancf_geometry_def;
+
+/* Axial strain measure: Biot |r'|-1 (Eq. 45) or Green (|r'|^2-1)/2 (Eq. 17). */
+typedef enum { ANCF_AXIAL_BIOT, ANCF_AXIAL_GREEN } ancf_axial_measure;
+/* Bending measure: material K = (r' x r'').e3/|r'|^2 (Eq. 36) or signed geometric
+   kappa = (r' x r'').e3/|r'|^3 (Eq. 18). */
+typedef enum { ANCF_BENDING_MATERIAL, ANCF_BENDING_GEOMETRIC } ancf_bending_measure;
+/* Energy: decoupled EA e^2/2 + EI k^2/2 (Eq. 16, 53) or coupled St. Venant-Kirchhoff (Eq. 83). */
+typedef enum { ANCF_ENERGY_DECOUPLED, ANCF_ENERGY_SVK } ancf_energy_kind;
+
+/* beam.formulation + beam.strain: presets proposed = biot + material, berzeri-shabana =
+   green + geometric, st-venant-kirchhoff = SVK energy (Green strain, material K). */
+typedef struct {
+    ancf_energy_kind energy;
+    ancf_axial_measure axial;
+    ancf_bending_measure bending;
+    int quad_axial;   /* Gauss points for the axial term, default 5 */
+    int quad_bending; /* Gauss points for the bending term, default 3 */
+} ancf_formulation_def;
+
+/* beam.section: geometric form (E, width, height [, density]) or resultants (EA, EI [, rhoA]). */
+typedef struct {
+    int geometric;     /* 1: E, width, height given; EA, EI, EI4 derived */
+    double E, width, height, density;
+    double EA, EI, rhoA; /* always filled (derived from the geometric form when given) */
+    double EI4;          /* E W H^5 / 80 (geometric form only; 0 otherwise) */
+} ancf_section_def;
+
+typedef enum { ANCF_AT_START, ANCF_AT_END, ANCF_AT_MIDDLE, ANCF_AT_NODE, ANCF_AT_S } ancf_at_kind;
+
+/* A point on the beam: "start", "end", "middle", {"node": i}, {"s": arc_length}. */
+typedef struct {
+    ancf_at_kind kind;
+    int node;
+    double s;
+} ancf_at_def;
+
+typedef enum { ANCF_SUPPORT_CLAMPED, ANCF_SUPPORT_PINNED, ANCF_SUPPORT_FIX } ancf_support_type;
+
+/* Bits of ancf_support_def.fix_mask, in nodal coordinate order r_x, r_y, r'_x, r'_y. */
+enum { ANCF_FIX_X = 1, ANCF_FIX_Y = 2, ANCF_FIX_SLOPE_X = 4, ANCF_FIX_SLOPE_Y = 8 };
+
+typedef struct {
+    ancf_at_def at;
+    ancf_support_type type;
+    int slope_vector;   /* clamped: 1 = fix the whole slope vector ("slope": "vector") */
+    unsigned fix_mask;  /* fix: ANCF_FIX_* bits */
+} ancf_support_def;
+
+typedef enum { ANCF_LOAD_FORCE, ANCF_LOAD_TORQUE, ANCF_LOAD_GRAVITY } ancf_load_type;
+
+typedef struct {
+    ancf_load_type type;
+    ancf_at_def at;     /* force, torque */
+    double value[2];    /* force [Fx, Fy] (N); torque value[0] (N m); gravity [gx, gy] (m/s^2) */
+} ancf_load_def;
+
+typedef enum { ANCF_STUDY_STATIC, ANCF_STUDY_PATH, ANCF_STUDY_EIGEN, ANCF_STUDY_DYNAMIC } ancf_study_type;
+
+typedef struct {
+    ancf_study_type type;
+    int load_steps;      /* static: initial number of equal load increments, default 10 */
+    double tolerance;    /* static: Newton tolerance (scaled residual and increment), default 1e-10 */
+    int max_iterations;  /* static: per load step, default 25 */
+    char linear_solver[32]; /* "default" | "klu" | "cholmod" | "umfpack" | "dense" */
+} ancf_study_def;
+
+typedef struct {
+    char name[ANCF_NAME_MAX];
+    char description[ANCF_TEXT_MAX];
+    ancf_geometry_def geometry;
+    int elements;
+    ancf_formulation_def formulation;
+    ancf_section_def section;
+    int n_supports;
+    ancf_support_def supports[ANCF_MAX_SUPPORTS];
+    int n_loads;
+    ancf_load_def loads[ANCF_MAX_LOADS];
+    ancf_study_def study;
+} ancf_scene_def;
+
+/* Fills d with the defaults the scene format documents (no geometry, no supports or loads;
+   formulation proposed with quadrature 5/3; static study with 10 steps, tol 1e-10). */
+void ancf_scene_def_defaults(ancf_scene_def *d);
+
+#endif

@@ -1,0 +1,6 @@
+test_inc = include_directories('.')
+subdir('unit')
+subdir('linalg')
+subdir('reference')
+subdir('verify')
+subdir('bad-input')
