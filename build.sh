@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(build-essential meson ninja-build pkg-config libcjson-dev libsuitesparse-dev
-          liblapack-dev libblas-dev)
+          liblapack-dev libblas-dev liblapacke-dev)
 
 install_packages() {
     local missing=()

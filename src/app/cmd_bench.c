@@ -42,7 +42,7 @@ int cmd_bench(app_ctx *ctx, int argc, char **argv)
     int elements[BENCH_MAX_LIST] = {16, 32, 64, 128, 256, 512, 1024}, n_el = 7;
     int steps[BENCH_MAX_LIST] = {1, 10}, n_steps = 2;
     const char *solvers[BENCH_MAX_LIST];
-    int n_solvers = 0, repeat = 5, dense_max = 256;
+    int n_solvers = 0, repeat = 5, dense_max = 64;
     const char *scene = NULL;
     char solver_buf[256] = "";
     for (int i = 0; i < argc; i++) {

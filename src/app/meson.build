@@ -1,5 +1,4 @@
 # app: command table shared by CLI and REPL, output formatting, main.
-if is_variable('io_dep') and is_variable('solve_dep') and is_variable('reference_dep')
 embed_file = executable('embed_file', 'embed_file.c', native: true)
 default_scene_c = custom_target('default_scene',
   input: files('../../scenes/cantilever-tip-load.json'),
@@ -8,9 +7,10 @@ default_scene_c = custom_target('default_scene',
 
 ancf_exe = executable('ancf',
   'main.c', 'commands.c', 'scene_args.c', 'describe.c', 'json_writer.c',
-  'cmd_run.c', 'cmd_bench.c', 'cmd_reference.c', default_scene_c,
+  'cmd_run.c', 'study_static.c', 'cmd_bench.c', 'cmd_reference.c', default_scene_c,
   c_args: ['-DANCF_VERSION="' + meson.project_version() + '"'],
   include_directories: src_inc,
   dependencies: [io_dep, solve_dep, reference_dep],
   install: true)
-endif
+
+benchmark('cantilever-static', ancf_exe, args: ['bench', '--repeat', '3'], timeout: 900)

@@ -75,12 +75,39 @@ typedef struct {
 
 typedef enum { ANCF_STUDY_STATIC, ANCF_STUDY_PATH, ANCF_STUDY_EIGEN, ANCF_STUDY_DYNAMIC } ancf_study_type;
 
+/* study (type "path"): arc-length or displacement-controlled path following. The owner of
+   the path-following work extends this struct (and documents its keys in README). */
+typedef struct {
+    int method;            /* 0 = arc-length, 1 = displacement control */
+    ancf_at_def control;   /* point whose displacement is controlled / reported */
+    int component;         /* 0 = x, 1 = y */
+    double step;           /* initial arc length (or displacement increment); 0 = automatic */
+    double max_load_factor;
+    int max_steps;
+} ancf_path_def;
+
+/* study (type "eigen"): linearised vibration / buckling. Extended by the eigen work. */
+typedef struct {
+    int modes;             /* number of elastic modes wanted */
+    int about_static;      /* 0 = about the reference, 1 = about the static solution */
+    char solver[16];       /* "auto" | "dense" | "sparse" */
+} ancf_eigen_def;
+
+/* study (type "dynamic"): time integration. Extended by the dynamics work. */
+typedef struct {
+    int integrator;        /* 0 = trapezoidal, 1 = generalized-alpha, 2 = explicit */
+    double dt, t_end, output_every, rho_inf;
+} ancf_dynamic_def;
+
 typedef struct {
     ancf_study_type type;
     int load_steps;      /* static: initial number of equal load increments, default 10 */
     double tolerance;    /* static: Newton tolerance (scaled residual and increment), default 1e-10 */
     int max_iterations;  /* static: per load step, default 25 */
     char linear_solver[32]; /* "default" | "klu" | "cholmod" | "umfpack" | "dense" */
+    ancf_path_def path;
+    ancf_eigen_def eigen;
+    ancf_dynamic_def dynamic;
 } ancf_study_def;
 
 typedef struct {

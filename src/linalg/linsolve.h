@@ -8,13 +8,15 @@
 
 /* Singularity threshold shared by all backends. A factorisation is reported as
    ANCF_ERR_SINGULAR when an exactly zero pivot occurs or when its pivot ratio
-   min |pivot| / max |pivot| is <= ANCF_LINSOLVE_PIVOT_RTOL (~45 machine epsilons), where the
+   min |pivot| / max |pivot| is <= ANCF_LINSOLVE_PIVOT_RTOL (~450 machine epsilons), where the
    pivots are |U_kk| of the row-scaled LU (klu_rcond, UMFPACK Info[UMFPACK_RCOND]), |D_kk| of
    CHOLMOD's LDL', or |eigenvalues| of the 1x1/2x2 blocks of the dense Bunch-Kaufman D.
-   A structurally or exactly singular matrix gives a ratio of 0, one with a rigid-body null
-   space a ratio of O(eps) from rounding; a regular ANCF tangent, even of a thin beam with
-   thousands of dofs, stays many orders above the threshold. */
-#define ANCF_LINSOLVE_PIVOT_RTOL 1e-14
+   Measured on the test matrices: an unsupported spring chain (4 rigid translations) gives
+   ratios of 2e-17 .. 5e-15 from rounding for n = 64 .. 16000, while regular beam matrices,
+   even clamped chains with cond ~ n^2, stay above 1e-5 (the pivot ratio is not 1/cond). The
+   ratio is unit dependent for CHOLMOD (no scaling): slope vs position pivots of an ANCF beam
+   in SI units differ by ~h^2/12, still far above the threshold for any real section. */
+#define ANCF_LINSOLVE_PIVOT_RTOL 1e-13
 
 /* Inertia of a symmetric matrix: counts of positive, negative and zero pivots/eigenvalues. */
 typedef struct {
@@ -25,12 +27,15 @@ typedef struct ancf_linsolver ancf_linsolver;
 
 /* One backend. All functions return ANCF_OK or an error; ANCF_ERR_SINGULAR when the matrix
    is (numerically) singular, ANCF_ERR_UNSUPPORTED when a backend cannot do the request
-   (e.g. inertia from an LU). A backend keeps its own workspace; factor and solve allocate
-   nothing after analyze (except inside the libraries where they cannot avoid it: UMFPACK's
-   Numeric object per factor, and a fresh KLU factorisation when the refactor policy falls
-   back; see the backend files). After a failed factor, solve returns the same error;
-   inertia still answers for the symmetric backends if the factorisation ran to completion
-   (with zero = pivots below ANCF_LINSOLVE_PIVOT_RTOL), else ANCF_ERR_SINGULAR.
+   (e.g. inertia from an LU), ANCF_ERR_INVALID for bad arguments (n < 1, a matrix whose n or
+   nnz differ from the analysed one, solve before any factor). A backend keeps its own
+   workspace; after the first factorisation, factor and solve allocate nothing except inside
+   a library that cannot avoid it: UMFPACK's Numeric object on every factor, and a new KLU
+   Numeric when the refactor policy falls back to a full factorisation (see the backend
+   files; ancf_linalg_lib_alloc_count measures it). symmetric_only backends read one
+   triangle of the full-pattern matrix. After a failed factor, solve returns the same
+   error; inertia still answers for the symmetric backends if the factorisation ran to
+   completion (with zero = pivots below ANCF_LINSOLVE_PIVOT_RTOL), else ANCF_ERR_SINGULAR.
    A context is not thread-safe; distinct contexts may be used from distinct threads once
    the first analyze of the process has returned. */
 typedef struct {
@@ -38,7 +43,8 @@ typedef struct {
     int symmetric_only;    /* 1 if the backend requires a symmetric matrix */
     /* Symbolic analysis of the pattern of A (values unused). Creates *ctx. */
     ancf_status (*analyze)(void **ctx, const ancf_csc *A);
-    /* Numeric factorisation of A, whose pattern must equal the analysed one. */
+    /* Numeric factorisation of A, whose pattern must equal the analysed one (only n and nnz
+       are checked). Refactorisations reuse the symbolic analysis. */
     ancf_status (*factor)(void *ctx, const ancf_csc *A);
     /* Solves A x = b with the last factorisation; x and b may alias. */
     ancf_status (*solve)(void *ctx, const double *b, double *x);

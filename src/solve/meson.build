@@ -1,7 +1,5 @@
 # solve: Newton, statics (dynamics, modal and path following come with their issues).
-if is_variable('linalg_dep')
 solve_lib = static_library('ancf_solve', 'newton.c', 'statics.c',
   include_directories: src_inc, dependencies: [fem_dep, linalg_dep])
 solve_dep = declare_dependency(link_with: solve_lib, include_directories: src_inc,
   dependencies: [fem_dep, linalg_dep])
-endif

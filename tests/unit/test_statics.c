@@ -160,6 +160,27 @@ int main(void)
         }
     }
 
+    /* After the first factorisation the Newton loop allocates nothing, neither through the
+       project's allocator nor inside SuiteSparse (default backend CHOLMOD). */
+    {
+        cantilever(&d, 64, 0.0, 1293750.0);
+        ancf_model *m;
+        char err[256];
+        ENSURE(ancf_model_build(&d, &m, err, sizeof err) == ANCF_OK);
+        ancf_newton nw;
+        ENSURE(ancf_newton_init(&nw, m, NULL) == ANCF_OK);
+        double *u = ancf_calloc((size_t)m->neq, sizeof *u);
+        ancf_newton_report rep;
+        ENSURE(ancf_newton_solve(&nw, u, 0.25, 1e-10, 25, &rep) == ANCF_OK); /* first factor */
+        const size_t before = ancf_alloc_count(), lib_before = ancf_linalg_lib_alloc_count();
+        for (int k = 2; k <= 4; k++) ENSURE(ancf_newton_solve(&nw, u, 0.25 * k, 1e-10, 25, &rep) == ANCF_OK);
+        ENSURE(ancf_alloc_count() == before);
+        ENSURE(ancf_linalg_lib_alloc_count() == lib_before); /* inside CHOLMOD too */
+        ancf_free(u);
+        ancf_newton_free(&nw);
+        ancf_model_free(m);
+    }
+
     /* No supports: singular tangent, reported as such, no crash; state stays the reference. */
     {
         cantilever(&d, 4, 0.0, 1000.0);
