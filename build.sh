@@ -4,8 +4,11 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-PACKAGES=(build-essential meson ninja-build pkg-config libcjson-dev libsuitesparse-dev
-          liblapack-dev libblas-dev liblapacke-dev)
+PACKAGES=(build-essential meson ninja-build pkg-config clang libclang-rt-14-dev
+          libcjson-dev libsuitesparse-dev
+          liblapack-dev libblas-dev liblapacke-dev libarpack2-dev
+          libosmesa6-dev libegl-dev libegl-mesa0 libgl1-mesa-dri libgl-dev libpng-dev libfreetype-dev
+          libedit-dev tmux)
 
 install_packages() {
     local missing=()
@@ -44,11 +47,30 @@ run_tests() { # run_tests DIR [meson test args...]
     [ "$rc" -eq 0 ] || FAILED=$((FAILED > 0 ? FAILED : 1))
 }
 
+# A bounded libFuzzer run of the scene loader (clang, ASan/UBSan), seeded with the shipped and
+# bad-input scenes; the corpus lives in the build directory. A crash fails the test run.
+fuzz() {
+    CC=clang build build-fuzz -Dfuzz=true -Db_sanitize=address,undefined -Db_lundef=false \
+        -Dbuildtype=debugoptimized -Dtests=false
+    local corpus=build-fuzz/corpus-scene
+    mkdir -p "$corpus"
+    cp scenes/*.json tests/bad-input/cases/*.json "$corpus"/
+    if ./build-fuzz/tests/fuzz/fuzz_scene -max_total_time="${FUZZ_SECONDS:-60}" -timeout=10 \
+        -rss_limit_mb=2048 -print_final_stats=1 "$corpus" > build-fuzz/fuzz-scene.log 2>&1; then
+        echo "fuzz_scene: $(grep -E 'stat::number_of_executed_units' build-fuzz/fuzz-scene.log | awk '{print $2}') runs, no crash"
+        PASSED=$((PASSED + 1))
+    else
+        tail -40 build-fuzz/fuzz-scene.log
+        FAILED=$((FAILED + 1))
+    fi
+}
+
 case "${1:-}" in
 run)
     install_packages
     build build
     ./build/src/app/ancf run scenes/cantilever-tip-load.json
+    ./build/src/app/ancf render scenes/cantilever-tip-load.json --field M --out build/cantilever.png
     ;;
 test)
     install_packages
@@ -57,6 +79,7 @@ test)
     build build-sanitize -Db_sanitize=address,undefined -Dbuildtype=debugoptimized -Db_lundef=false
     UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 \
         run_tests build-sanitize --suite unit --suite verify --timeout-multiplier 4
+    fuzz
     echo "$PASSED passed, $FAILED failed"
     [ "$FAILED" -eq 0 ]
     ;;

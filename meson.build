@@ -10,6 +10,11 @@ add_project_arguments('-ffp-contract=off', '-D_POSIX_C_SOURCE=200809L', language
 add_project_arguments(cc.get_supported_arguments(['-Wshadow', '-Wstrict-prototypes',
   '-Wmissing-prototypes', '-Wno-unused-parameter']), language: 'c')
 
+if get_option('fuzz')
+  # coverage instrumentation for libFuzzer in every library the targets link
+  add_project_arguments('-fsanitize=fuzzer-no-link', language: 'c')
+endif
+
 m_dep = cc.find_library('m')
 src_inc = include_directories('src')
 
@@ -19,5 +24,11 @@ subdir('src/fem')
 subdir('src/reference')
 subdir('src/solve')
 subdir('src/io')
+subdir('src/render')
 subdir('src/app')
-subdir('tests')
+if get_option('tests')
+  subdir('tests')
+endif
+if get_option('fuzz')
+  subdir('tests/fuzz')
+endif

@@ -1,4 +1,4 @@
-/* Application layer: the command table shared by the CLI and (later) the REPL. */
+/* Application layer: the command table shared by the CLI and the REPL. */
 #ifndef ANCF_APP_H
 #define ANCF_APP_H
 
@@ -9,9 +9,12 @@
 /* Exit statuses of every command. */
 enum { APP_OK = 0, APP_FAILED = 1, APP_BAD_INPUT = 2 };
 
+struct app_session; /* the REPL's state (session.h) */
+
 typedef struct {
     FILE *out; /* results */
     FILE *err; /* diagnostics */
+    struct app_session *session; /* the REPL's session; NULL for a batch command */
 } app_ctx;
 
 typedef int (*app_cmd_fn)(app_ctx *ctx, int argc, char **argv);
@@ -34,6 +37,23 @@ int cmd_run(app_ctx *ctx, int argc, char **argv);
 int cmd_bench(app_ctx *ctx, int argc, char **argv);
 int cmd_reference(app_ctx *ctx, int argc, char **argv);
 int cmd_help(app_ctx *ctx, int argc, char **argv);
+
+/* REPL commands on the session (cmd_session.c; in batch mode they say they need the REPL). */
+int cmd_load(app_ctx *ctx, int argc, char **argv);
+int cmd_reload(app_ctx *ctx, int argc, char **argv);
+int cmd_show(app_ctx *ctx, int argc, char **argv);
+int cmd_set(app_ctx *ctx, int argc, char **argv);
+int cmd_unset(app_ctx *ctx, int argc, char **argv);
+int cmd_reset(app_ctx *ctx, int argc, char **argv);
+int cmd_solve(app_ctx *ctx, int argc, char **argv);
+int cmd_step(app_ctx *ctx, int argc, char **argv);
+int cmd_print(app_ctx *ctx, int argc, char **argv);
+int cmd_probe(app_ctx *ctx, int argc, char **argv);
+int cmd_export(app_ctx *ctx, int argc, char **argv);
+int cmd_save(app_ctx *ctx, int argc, char **argv);
+int cmd_quit(app_ctx *ctx, int argc, char **argv);
+int cmd_render(app_ctx *ctx, int argc, char **argv); /* cmd_render.c: draw a scene's result */
+int cmd_plot(app_ctx *ctx, int argc, char **argv);   /* cmd_plot.c: line charts of results */
 
 /* The embedded default scene (scenes/cantilever-tip-load.json). */
 extern const char ancf_default_scene_json[];

@@ -45,7 +45,7 @@ int cmd_bench(app_ctx *ctx, int argc, char **argv)
     int n_solvers = 0, repeat = 5, dense_max = 64;
     const char *scene = NULL;
     char solver_buf[256] = "";
-    for (int i = 0; i < argc; i++) {
+    for (int i = 0; i < argc; i += 2) { /* every option takes one value */
         const char *opt = argv[i];
         const char *val = i + 1 < argc ? argv[i + 1] : NULL;
         int bad = !val;
@@ -66,7 +66,6 @@ int cmd_bench(app_ctx *ctx, int argc, char **argv)
             fprintf(ctx->err, "bench: bad value for %s: '%s'\n", opt, val ? val : "");
             return APP_BAD_INPUT;
         }
-        i++;
     }
     if (n_solvers == 0)
         for (const ancf_linsolver_ops *const *o = ancf_linsolver_all(); *o && n_solvers < BENCH_MAX_LIST; o++)

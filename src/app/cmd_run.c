@@ -19,6 +19,9 @@ int cmd_run(app_ctx *ctx, int argc, char **argv)
     int rc;
     switch (def.study.type) {
     case ANCF_STUDY_STATIC: rc = study_run_static(ctx, &a, m); break;
+    case ANCF_STUDY_PATH: rc = study_run_path(ctx, &a, m); break;
+    case ANCF_STUDY_DYNAMIC: rc = study_run_dynamic(ctx, &a, m); break;
+    case ANCF_STUDY_EIGEN: rc = study_run_eigen(ctx, &a, m); break;
     default:
         fprintf(ctx->err, "run: this study type is not supported yet\n");
         rc = APP_BAD_INPUT;

@@ -11,6 +11,38 @@ static const app_command k_commands[] = {
      cmd_reference},
     {"bench", "bench [--elements LIST] [--solvers LIST] [--steps LIST] [--repeat N]",
      "time the static solve of the cantilever per element count and linear solver", cmd_bench},
+    {"render", "render [SCENE] --out DIR|FILE.png [--field N|M|strain|curvature|none] [--frames | --overlay K] "
+               "[--steps K] [--size WxH] [--range MIN:MAX] [--backend auto|osmesa|egl] [--png-level 0-9] "
+               "[--set PATH=VALUE]...",
+     "solve the scene and draw it to PNG, coloured by a field (in the REPL: the current state); "
+     "--frames: one image per load step", cmd_render},
+    {"plot", "plot [SCENE] N|M|convergence|error-time|load-displacement --out FILE.png [--formulations LIST] "
+             "[--elements LIST] [--steps K] [--size WxH] [--backend B] [--png-level L] [--set PATH=VALUE]...",
+     "line charts: N(x), M(x) per formulation vs the elastica, convergence with fitted order, ...", cmd_plot},
+    /* REPL commands on the session's state (cmd_session.c, session.h) */
+    {"load", "load [SCENE.json]", "load a scene file (none: the embedded default scene); clears the settings",
+     cmd_load},
+    {"reload", "reload", "read the scene file again and re-apply the settings", cmd_reload},
+    {"show", "show [scene|model|settings|state|KEY]",
+     "the session: the effective scene JSON, model size and section, settings, state, or one key's value",
+     cmd_show},
+    {"set", "set KEY VALUE", "set any scene key (e.g. beam.elements 64), validated like the scene file", cmd_set},
+    {"unset", "unset KEY", "drop the settings of a key (and of the keys below it)", cmd_unset},
+    {"reset", "reset", "back to the reference state (load factor 0)", cmd_reset},
+    {"solve", "solve", "solve the scene's study from the reference (Ctrl-C keeps the last converged state)",
+     cmd_solve},
+    {"step", "step [N]", "advance the static load stepping by N load steps (default 1), showing each", cmd_step},
+    {"print", "print [state|energy|fields [K]|POINT...]",
+     "the state: load factor, energies, end point; K equally spaced samples; or points as probe does", cmd_print},
+    {"probe", "probe POINT...",
+     "position, displacement, rotation, N, M at points: start, end, middle, node I, s S, or S (arc length, m)",
+     cmd_probe},
+    {"export", "export csv|vtk FILE [--samples K]",
+     "write the sampled centreline with its fields: CSV, or VTK polydata (N, M point data) for ParaView",
+     cmd_export},
+    {"save", "save FILE.json", "write the scene with the current settings applied", cmd_save},
+    {"quit", "quit", "leave the REPL (also: exit, Ctrl-D)", cmd_quit},
+    {"exit", "exit", "leave the REPL", cmd_quit},
     {"help", "help [COMMAND]", "list the commands or show one command's usage", cmd_help},
     {NULL, NULL, NULL, NULL},
 };
@@ -60,7 +92,7 @@ int cmd_help(app_ctx *ctx, int argc, char **argv)
     if (argc >= 1) {
         for (const app_command *c = k_commands; c->name; c++)
             if (strcmp(c->name, argv[0]) == 0) {
-                fprintf(ctx->out, "usage: ancf %s\n  %s\n", c->usage, c->summary);
+                fprintf(ctx->out, "usage: %s%s\n  %s\n", ctx->session ? "" : "ancf ", c->usage, c->summary);
                 return APP_OK;
             }
         fprintf(ctx->err, "help: unknown command '%s'\n", argv[0]);
@@ -68,6 +100,10 @@ int cmd_help(app_ctx *ctx, int argc, char **argv)
     }
     fprintf(ctx->out, "commands:\n");
     for (const app_command *c = k_commands; c->name; c++) fprintf(ctx->out, "  %-10s %s\n", c->name, c->summary);
-    fprintf(ctx->out, "'ancf help COMMAND' shows a command's usage.\n");
+    if (ctx->session)
+        fprintf(ctx->out, "'help COMMAND' shows a command's usage; Tab completes, Ctrl-C stops a long run.\n");
+    else
+        fprintf(ctx->out, "'ancf help COMMAND' shows a command's usage. 'ancf' alone opens the REPL (also: ancf "
+                          "SCENE.json, ancf -c \"CMD; CMD\", ancf SCRIPT.ancf).\n");
     return APP_OK;
 }

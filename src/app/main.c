@@ -1,8 +1,10 @@
-/* Entry point: `ancf COMMAND ...` runs one command of the shared command table. */
+/* Entry point: `ancf COMMAND ...` runs one command of the shared command table; `ancf` alone,
+   with a scene, -c or a script opens the REPL's session (repl.h). */
 #include <stdio.h>
 #include <string.h>
 
 #include "app.h"
+#include "repl.h"
 #include "core/log.h"
 
 static void log_to_stderr(ancf_log_level level, const char *message, void *user)
@@ -13,14 +15,9 @@ static void log_to_stderr(ancf_log_level level, const char *message, void *user)
 
 int main(int argc, char **argv)
 {
-    app_ctx ctx = {stdout, stderr};
+    app_ctx ctx = {stdout, stderr, NULL};
     ancf_set_log(log_to_stderr, NULL);
-    if (argc < 2) {
-        fprintf(stderr, "ancf %s: planar ANCF beams (Gerstmayr & Irschik 2008)\nusage: ancf COMMAND [ARGS]\n",
-                ANCF_VERSION);
-        cmd_help(&ctx, 0, NULL);
-        return APP_BAD_INPUT;
-    }
+    if (argc < 2 || repl_claims(argv[1])) return repl_main(&ctx, argc - 1, argv + 1); /* REPL, -c, script */
     if (strcmp(argv[1], "--version") == 0) {
         printf("ancf %s\n", ANCF_VERSION);
         return APP_OK;

@@ -5,12 +5,22 @@ default_scene_c = custom_target('default_scene',
   output: 'default_scene.c',
   command: [embed_file, '@INPUT@', '@OUTPUT@', 'ancf_default_scene_json'])
 
-ancf_exe = executable('ancf',
+# The REPL (repl.c, session.h): libedit's readline-compatible API for line editing (libedit-dev).
+libedit_dep = dependency('libedit')
+repl_src = files('repl.c', 'session.c', 'cmd_session.c', 'progress.c')
+
+ancf_exe = executable('ancf', repl_src,
   'main.c', 'commands.c', 'scene_args.c', 'describe.c', 'json_writer.c',
-  'cmd_run.c', 'study_static.c', 'cmd_bench.c', 'cmd_reference.c', default_scene_c,
+  'cmd_run.c', 'study_static.c', 'study_path.c', 'study_dynamic.c', 'study_eigen.c', 'cmd_bench.c', 'cmd_reference.c',
+  'scene_solve.c', 'render_cli.c', 'cmd_render.c', 'cmd_plot.c', default_scene_c,
   c_args: ['-DANCF_VERSION="' + meson.project_version() + '"'],
   include_directories: src_inc,
-  dependencies: [io_dep, solve_dep, reference_dep],
+  dependencies: [io_dep, solve_dep, reference_dep, render_dep, libedit_dep],
   install: true)
 
 benchmark('cantilever-static', ancf_exe, args: ['bench', '--repeat', '3'], timeout: 900)
+# Path following (issue 3): the 215 degree arch path with 256 elements, the half circle.
+benchmark('arch-path-256', ancf_exe, args: ['run', 'scenes/arch-215.json', '--set', 'beam.elements=256'],
+  workdir: meson.project_source_root(), timeout: 300)
+benchmark('half-circle-256', ancf_exe, args: ['run', 'scenes/half-circle-torque.json', '--set', 'beam.elements=256'],
+  workdir: meson.project_source_root(), timeout: 300)

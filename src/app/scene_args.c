@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "io/scene_io.h"
+#include "session.h"
 
 int scene_args_parse(app_ctx *ctx, const char *cmd, int argc, char **argv, scene_args *a)
 {
@@ -55,6 +56,12 @@ int scene_args_load(app_ctx *ctx, const scene_args *a, ancf_scene_def *def)
 {
     char err[1024];
     ancf_status st;
+    if (!a->scene && ctx->session) { /* in the REPL: the session's scene with its settings */
+        if (session_def_with(ctx->session, a->overrides, a->n_overrides, def, err, sizeof err) == APP_OK)
+            return APP_OK;
+        fprintf(ctx->err, "%s\n", err);
+        return APP_BAD_INPUT;
+    }
     if (a->scene)
         st = ancf_scene_load_file(a->scene, a->overrides, a->n_overrides, def, err, sizeof err);
     else

@@ -19,7 +19,8 @@ typedef struct {
    ctx->err). Returns APP_OK or APP_BAD_INPUT. */
 int scene_args_parse(app_ctx *ctx, const char *cmd, int argc, char **argv, scene_args *a);
 
-/* Loads the scene of a (file or embedded default) with its overrides; errors are reported on
+/* Loads the scene of a (file or embedded default; in the REPL without a SCENE, the session's
+   scene with its settings) with its overrides; errors are reported on
    ctx->err in the "file:line: path: message" form. Returns APP_OK or APP_BAD_INPUT. */
 int scene_args_load(app_ctx *ctx, const scene_args *a, ancf_scene_def *def);
 

@@ -183,6 +183,20 @@ double ancf_system_assemble(const ancf_model *m, ancf_system *s, const double *q
     return U;
 }
 
+void ancf_system_load(const ancf_model *m, const ancf_system *s, const double *q, double *p)
+{
+    memcpy(p, m->fext, (size_t)s->n * sizeof *p);
+    for (int k = 0; k < m->n_torques; k++) {
+        const ancf_torque_load *t = &m->torques[k];
+        double fe[8], Ke[64];
+        torque_terms(m, t, q, fe, Ke);
+        to_nodal_basis(m, t->elem, fe, NULL);
+        const int *eq = s->elem_eq + 8 * t->elem;
+        for (int i = 0; i < 8; i++)
+            if (eq[i] >= 0) p[eq[i]] += fe[i];
+    }
+}
+
 void ancf_system_assemble_mass(const ancf_model *m, const ancf_system *s, double *values)
 {
     memset(values, 0, (size_t)s->nnz * sizeof *values);

@@ -29,6 +29,12 @@ void ancf_system_free(ancf_system *s);
 double ancf_system_assemble(const ancf_model *m, ancf_system *s, const double *q, double lambda,
                             double *r, double *rabs, int want_tangent);
 
+/* The reference load at full coordinates q: p(q) = f_ext + f_torque(q) (reduced, nodal
+   basis, length neq), so that r = f_int(q) - lambda p(q) and dr/dlambda = -p. Path following
+   needs it for the load direction of the arc-length and displacement constraints. Allocates
+   nothing. */
+void ancf_system_load(const ancf_model *m, const ancf_system *s, const double *q, double *p);
+
 /* Assembles the reduced constant mass matrix into values (same pattern as s). */
 void ancf_system_assemble_mass(const ancf_model *m, const ancf_system *s, double *values);
 

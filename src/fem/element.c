@@ -151,7 +151,8 @@ double ancf_element_internal(const ancf_element_params *p, const ancf_element_re
         shape_at(&p->bending, k, il, il2, dS, ddS);
         combine(dS, q, z);
         combine(ddS, q, z + 2);
-        ancf_bending_eval(p->form.bending, z, &B);
+        if (K || p->form.energy == ANCF_ENERGY_SVK) ancf_bending_eval(p->form.bending, z, &B);
+        else ancf_bending_eval_grad(p->form.bending, z, &B); /* residual only: no Hessian */
         const double kb = B.v - ref->k_b[k];
         if (p->form.energy == ANCF_ENERGY_SVK) {
             ancf_axial_eval(p->form.axial, z[0], z[1], &E);

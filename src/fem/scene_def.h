@@ -84,6 +84,17 @@ typedef struct {
     double step;           /* initial arc length (or displacement increment); 0 = automatic */
     double max_load_factor;
     int max_steps;
+    /* Added by the path-following work (keys in README; src/solve/path.h has the meaning).
+       step: arc length: first load-factor increment; displacement: first increment in m. */
+    int has_control;       /* 1: "control" given (else the point of loads[0], its main component) */
+    int constraint;        /* 0 = cylindrical, 1 = spherical */
+    double max_displacement; /* stop once |controlled displacement| >= it; 0 = none */
+    int target_iterations; /* adaptive step: desired corrector iterations per step */
+    double max_step_ratio; /* step at most this multiple of the first one */
+    int detect;            /* detect and refine limit and bifurcation points */
+    int stop_after_critical; /* > 0: stop once this many critical points were found */
+    int n_report_loads;    /* equilibria wanted at these loads (magnitude units of loads[0]) */
+    double report_loads[16];
 } ancf_path_def;
 
 /* study (type "eigen"): linearised vibration / buckling. Extended by the eigen work. */
@@ -91,12 +102,32 @@ typedef struct {
     int modes;             /* number of elastic modes wanted */
     int about_static;      /* 0 = about the reference, 1 = about the static solution */
     char solver[16];       /* "auto" | "dense" | "sparse" */
+    /* Added by the eigen work (keys in README "Eigen analysis"; the parser fills defaults): */
+    int vibration;         /* 1 = vibration modes (default); 0 = only buckling / load path */
+    double shift;          /* eigensolver shift (< 0, rad^2/s^2); 0 = automatic */
+    double rigid_tolerance;      /* relative, see ancf_modal_options; 0 = default */
+    double degenerate_tolerance; /* relative, see ancf_modal_options; 0 = default */
+    double amplitude;      /* mode-shape amplitude as a fraction of the beam length (0.05) */
+    int buckling;          /* 1 = also the linearised buckling load factors */
+    int path_steps;        /* > 0: lowest tangent eigenvalues along a load path of this many steps */
+    double path_max_load_factor; /* its last load factor (default 1) */
 } ancf_eigen_def;
 
 /* study (type "dynamic"): time integration. Extended by the dynamics work. */
 typedef struct {
     int integrator;        /* 0 = trapezoidal, 1 = generalized-alpha, 2 = explicit */
     double dt, t_end, output_every, rho_inf;
+    /* Added by the dynamics work (src/solve/dynamics.h documents the defaults; 0 = default). */
+    int newton;            /* 0 = modified, 1 = full */
+    double tolerance;      /* Newton: scaled increment */
+    int max_iterations;    /* Newton updates per step */
+    int adaptive;          /* 1 = step size from a local error estimate (implicit only) */
+    double error_tolerance, dt_min, dt_max;
+    int has_velocity;      /* initial rigid velocity field v0 + omega e3 x (r0 - center) */
+    double velocity[2], angular_velocity, center[2];
+    int n_points;          /* output points besides "end" (at most 8) */
+    ancf_at_def points[8];
+    char csv[ANCF_TEXT_MAX]; /* CSV file for the series ("" = none) */
 } ancf_dynamic_def;
 
 typedef struct {

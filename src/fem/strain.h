@@ -91,4 +91,27 @@ static inline void ancf_bending_eval(ancf_bending_measure m, const double z[4], 
     o->h[3][2] = o->h[2][3];
 }
 
+/* Value and gradient only of the bending measure (as ancf_bending_eval, without the Hessian;
+   o->h is left untouched): the residual-only path of the kernel. */
+static inline void ancf_bending_eval_grad(ancf_bending_measure m, const double z[4], ancf_bending_d2 *o)
+{
+    const double a1 = z[0], a2 = z[1], b1 = z[2], b2 = z[3];
+    const double f = a1 * b2 - a2 * b1;
+    const double g = a1 * a1 + a2 * a2;
+    double p, gp;
+    if (m == ANCF_BENDING_GEOMETRIC) {
+        p = -1.5;
+        gp = 1.0 / (g * sqrt(g));
+    } else {
+        p = -1.0;
+        gp = 1.0 / g;
+    }
+    const double c3 = p * f * gp / g; /* p f g^(p-1) */
+    o->v = f * gp;
+    o->g[0] = gp * b2 + c3 * 2.0 * a1;
+    o->g[1] = -gp * b1 + c3 * 2.0 * a2;
+    o->g[2] = -gp * a2;
+    o->g[3] = gp * a1;
+}
+
 #endif

@@ -15,8 +15,12 @@ io_lib = static_library('ancf_io', [
     'scene_supports.c',
     'scene_loads.c',
     'scene_study.c',
+    'scene_study_dynamic.c',
+    'scene_study_eigen.c',
+    'scene_study_path.c',
     'scene_overrides.c',
     'scene_io.c',
+    'scene_save.c',
   ],
   include_directories: src_inc,
   dependencies: [core_dep, fem_def_dep, cjson_dep])

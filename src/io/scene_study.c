@@ -2,6 +2,9 @@
 #include <string.h>
 
 #include "io/scene_schema.h"
+#include "io/scene_study_dynamic.h"
+#include "io/scene_study_eigen.h"
+#include "io/scene_study_path.h"
 
 #define MAX_STEPS 1000000L
 
@@ -50,9 +53,9 @@ static const struct {
     study_parser parse; /* NULL: not implemented yet */
 } studies[] = {
     {"static", ANCF_STUDY_STATIC, parse_static},
-    {"path", ANCF_STUDY_PATH, NULL},
-    {"eigen", ANCF_STUDY_EIGEN, NULL},
-    {"dynamic", ANCF_STUDY_DYNAMIC, NULL},
+    {"path", ANCF_STUDY_PATH, sc_parse_study_path},
+    {"eigen", ANCF_STUDY_EIGEN, sc_parse_study_eigen},
+    {"dynamic", ANCF_STUDY_DYNAMIC, sc_parse_study_dynamic},
 };
 #define N_STUDIES ((int)(sizeof studies / sizeof studies[0]))
 

@@ -250,12 +250,18 @@ static ancf_status chm_ctx_factor(void *vctx, const ancf_csc *A)
         if (fabs(d) > dmax) dmax = fabs(d);
     }
     if (nonfinite) return c->state = ANCF_ERR_SINGULAR;
+    /* A pivot is numerically zero when it kept no significant digit of its own diagonal
+       entry: |d_j| <= RTOL |C_jj| (d_j = C_jj - sum l^2 d is a cancellation), or, for a zero
+       diagonal, |d_j| <= RTOL max|d|. Judging each pivot against its own row keeps fine,
+       well-posed meshes (pivot ratios ~ 1/n^3) from being called singular, while a
+       rigid-body mode still cancels to round-off. */
     ancf_inertia in = {0, 0, 0};
-    double dmin = dmax;
     for (int j = 0; j < c->n; j++) {
         const double d = Lx[Lp[j]];
-        if (fabs(d) < dmin) dmin = fabs(d);
-        if (fabs(d) <= ANCF_LINSOLVE_PIVOT_RTOL * dmax)
+        const int last = c->c_colptr[j + 1] - 1; /* upper triangle: diagonal is last */
+        const double cjj = (last >= c->c_colptr[j] && c->c_rowind[last] == j) ? fabs(c->c_values[last]) : 0.0;
+        const double scale = cjj > 0.0 ? cjj : dmax;
+        if (fabs(d) <= ANCF_LINSOLVE_PIVOT_RTOL * scale)
             in.zero++;
         else if (d > 0.0)
             in.positive++;
@@ -264,7 +270,7 @@ static ancf_status chm_ctx_factor(void *vctx, const ancf_csc *A)
     }
     c->inertia = in;
     c->d_complete = 1;
-    if (c->n > 0 && ancf_linalg_ratio_singular(dmin / dmax)) return c->state = ANCF_ERR_SINGULAR;
+    if (in.zero > 0 || (c->n > 0 && !(dmax > 0.0))) return c->state = ANCF_ERR_SINGULAR;
     return c->state = ANCF_OK;
 }
 

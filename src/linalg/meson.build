@@ -14,10 +14,12 @@ suitesparse_dep = declare_dependency(include_directories: suitesparse_inc,
 lapack_deps = [dependency('lapacke'), dependency('lapack'), dependency('blas')]
 
 linalg_ext_deps = [suitesparse_dep] + lapack_deps
+linalg_ext_deps += dependency('arpack') # eigen_arpack.c (libarpack2-dev)
 
 linalg_lib = static_library('ancf_linalg',
   ['sparse.c', 'linsolve.c', 'linsolve_klu.c', 'linsolve_cholmod.c', 'linsolve_umfpack.c',
-   'linsolve_dense.c'],
+   'linsolve_dense.c',
+   'eigen.c', 'eigen_dense.c', 'eigen_arpack.c'],
   include_directories: src_inc,
   dependencies: [core_dep] + linalg_ext_deps)
 

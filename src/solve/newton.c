@@ -99,7 +99,10 @@ ancf_status ancf_newton_solve(ancf_newton *nw, double *u, double lambda, double 
     const ancf_model *m = nw->model;
     const int n = m->neq;
     memset(rep, 0, sizeof *rep);
-    const double fref = fabs(lambda) * norm2(m->fext, n);
+    /* load scale ||lambda p(q)||, p = f_ext + f_torque(q), at the starting point (du as scratch) */
+    ancf_model_expand(m, u, nw->q);
+    ancf_system_load(m, &nw->sys, nw->q, nw->du);
+    const double fref = fabs(lambda) * norm2(nw->du, n);
     double floor = 0.0, r0 = 0.0, inc = INFINITY;
     for (int it = 0;; it++) {
         const double rn = assemble_at(nw, u, lambda, 1, &floor);

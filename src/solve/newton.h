@@ -45,7 +45,8 @@ ancf_status ancf_newton_init(ancf_newton *nw, const ancf_model *m, const ancf_li
 void ancf_newton_free(ancf_newton *nw);
 
 /* Solves r(u, lambda) = 0 starting from u (neq, updated in place). Converged when the scaled
-   increment is <= tol AND ||r||_2 <= max(tol * ||lambda f||_2, floor), where floor estimates
+   increment is <= tol AND ||r||_2 <= max(tol * ||lambda p||_2, floor), with p the dead plus torque
+   load at the starting state, and floor estimates
    the round-off of r (8 eps (|| |K| |q| ||_2 + || sum |f_e| ||_2)): below it the residual
    cannot be resolved in double precision. Returns ANCF_ERR_NOT_FINITE, ANCF_ERR_DIVERGED
    (residual grew 1e8-fold or the increment exceeded 1e3 beam lengths), ANCF_ERR_MAX_ITER or

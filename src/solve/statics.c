@@ -14,6 +14,8 @@ void ancf_static_options_from_def(const ancf_study_def *d, ancf_static_options *
     o->max_iterations = d->max_iterations > 0 ? d->max_iterations : 25;
     o->min_increment = 1e-6;
     o->allow_growth = 1;
+    o->progress = NULL;
+    o->progress_user = NULL;
 }
 
 ancf_status ancf_static_solve(ancf_newton *nw, const ancf_static_options *o, double *u, ancf_static_result *res)
@@ -30,6 +32,10 @@ ancf_status ancf_static_solve(ancf_newton *nw, const ancf_static_options *o, dou
     double lambda = 0.0, dl = 1.0 / o->load_steps;
     ancf_status st = ANCF_OK;
     while (lambda < 1.0) {
+        if (o->progress && o->progress(o->progress_user, lambda, res->load_steps)) {
+            st = ANCF_ERR_INTERRUPTED;
+            break;
+        }
         if (dl > 1.0 - lambda || 1.0 - lambda - dl < 1e-12) dl = 1.0 - lambda;
         const double target = lambda + dl;
         ancf_newton_report rep;

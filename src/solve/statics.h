@@ -10,6 +10,11 @@ typedef struct {
     int max_iterations; /* per load step */
     double min_increment; /* smallest load-factor increment before giving up (default 1e-6) */
     int allow_growth;   /* grow the increment by 1.5 after steps converging in <= 4 iterations */
+    /* Progress and interrupt hook (NULL = none): called before each load-step attempt with the
+       load factor of the last converged state; a nonzero return stops the solve with
+       ANCF_ERR_INTERRUPTED, u keeping that state (the REPL's Ctrl-C and progress bar). */
+    int (*progress)(void *user, double lambda, int load_steps);
+    void *progress_user;
 } ancf_static_options;
 
 typedef struct {

@@ -16,7 +16,17 @@ bad_input_cases = [
   'at_node_out_of_range', 'at_s_beyond_length', 'at_unknown_name', 'at_node_and_s',
   'bad_support_type', 'bad_fix_coordinate', 'bad_fix_duplicate', 'bad_fix_empty',
   'bad_load_type', 'force_value_length', 'non_finite_value', 'gravity_without_mass',
-  'unsupported_study', 'bad_tolerance', 'bad_linear_solver',
+  'bad_tolerance', 'bad_linear_solver',
+  'arc_zero_radius', 'arc_sweep_beyond_360', 'load_s_outside_arc',
+  'path_displacement_without_control', 'path_control_fixed', 'path_no_loads',
+  'path_lu_without_inertia', 'path_unknown_key',
+  'eigen_bad_about', 'eigen_zero_modes', 'eigen_positive_shift', 'eigen_no_mass',
+  'eigen_buckling_no_load', 'eigen_nothing', 'eigen_unknown_key', 'eigen_bad_load_path',
+  'eigen_bad_solver', 'eigen_buckling_not_bool',
+  'dyn_dt_zero', 'dyn_dt_negative', 'dyn_dt_missing', 'dyn_t_end_negative',
+  'dyn_output_every_below_dt', 'dyn_rho_inf_range', 'dyn_bad_integrator', 'dyn_bad_newton',
+  'dyn_unknown_key', 'dyn_adaptive_explicit', 'dyn_adaptive_not_bool', 'dyn_velocity_key',
+  'dyn_points_off_beam', 'dyn_massless',
 ]
 
 # [name, --set arguments] applied to the valid good.json; expected lines in overrides/NAME.expected
@@ -68,6 +78,12 @@ if is_variable('ancf_exe')
       workdir: meson.project_source_root(),
       suite: 'bad-input')
   endforeach
+  # an explicit step above the stability limit: warned, run, stopped cleanly (exit status 1)
+  test('dyn_explicit_unstable', sh,
+    args: [meson.current_source_dir() / 'run_unstable.sh', ancf_exe,
+           case_dir / 'dyn_explicit_unstable.json'],
+    workdir: meson.project_source_root(),
+    suite: 'bad-input')
 else
   warning('ancf_exe is not defined: the bad-input suite is not registered')
 endif

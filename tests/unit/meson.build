@@ -2,3 +2,7 @@ test('element', executable('test_element', 'test_element.c',
   include_directories: test_inc, dependencies: fem_dep), suite: 'unit')
 test('statics', executable('test_statics', 'test_statics.c',
   include_directories: test_inc, dependencies: solve_dep), suite: 'unit')
+test('path', executable('test_path', 'test_path.c',
+  include_directories: test_inc, dependencies: solve_dep), suite: 'unit')
+test('dynamics', executable('test_dynamics', 'test_dynamics.c',
+  include_directories: test_inc, dependencies: solve_dep), suite: 'unit', timeout: 300)

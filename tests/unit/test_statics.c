@@ -149,6 +149,21 @@ int main(void)
         ENSURE_SMALL(tr - uy0, 1e-11);
     }
 
+    /* Step cutting: a 40-fold load in one step diverges; the step is halved and the final
+       state equals that of 40 small steps (unique elastic equilibrium) to 1e-10 m. */
+    {
+        cantilever(&d, 64, 0.0, 40 * 1293750.0);
+        d.study.load_steps = 40;
+        ENSURE(solve(&d, NULL, &end, &res) == ANCF_OK);
+        const double ux = end.ux, uy = end.uy;
+        d.study.load_steps = 1;
+        ENSURE(solve(&d, NULL, &end, &res) == ANCF_OK);
+        ENSURE(res.rejected_steps >= 1);
+        ENSURE(res.converged);
+        ENSURE_SMALL(end.ux - ux, 1e-10);
+        ENSURE_SMALL(end.uy - uy, 1e-10);
+    }
+
     /* Every backend gives the same result (relative 1e-12) */
     {
         cantilever(&d, 32, 0.0, 1293750.0);

@@ -1,0 +1,368 @@
+/* `ancf render SCENE --out DIR|FILE [--field F] [--frames | --overlay K] [--steps K]
+   [--size WxH] [--backend B] [--png-level L] [--range MIN:MAX]`: solve the scene's study and
+   draw the result (one image, one image per load step, or load steps overlaid). In the REPL,
+   without SCENE and --set, a single image shows the session's current state instead. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "app.h"
+#include "core/alloc.h"
+#include "describe.h"
+#include "render_cli.h"
+#include "scene_args.h"
+#include "scene_solve.h"
+#include "session.h"
+
+#define MAX_FRAMES 10000
+#define MAX_OVERLAY 12
+
+typedef struct {
+    const char *out;
+    rd_field field;
+    int frames, overlay, steps;
+    int have_range;
+    double range[2];
+    render_cli cli;
+} render_opts;
+
+/* Did-you-mean for field names (case-insensitive match first). */
+static void report_bad_field(app_ctx *ctx, const char *v)
+{
+    static const char *const names[] = {"N", "M", "strain", "curvature", "none"};
+    for (int i = 0; i < 5; i++)
+        if (strlen(v) == strlen(names[i])) {
+            int same = 1;
+            for (size_t k = 0; v[k]; k++)
+                if ((v[k] | 32) != (names[i][k] | 32)) same = 0;
+            if (same) {
+                fprintf(ctx->err, "render: unknown field '%s' (did you mean '%s'?); expected N, M, strain, curvature or none\n",
+                        v, names[i]);
+                return;
+            }
+        }
+    fprintf(ctx->err, "render: unknown field '%s'; expected N, M, strain, curvature or none\n", v);
+}
+
+static int parse_int(const char *s, int lo, int hi, int *out)
+{
+    char *end = NULL;
+    const long v = strtol(s, &end, 10);
+    if (!end || *end != '\0' || end == s || v < lo || v > hi) return 0;
+    *out = (int)v;
+    return 1;
+}
+
+/* Splits argv into render's own options and the scene arguments (rest). */
+static int parse(app_ctx *ctx, int argc, char **argv, render_opts *o, char **rest, int *n_rest)
+{
+    memset(o, 0, sizeof *o);
+    o->field = RD_FIELD_M;
+    render_cli_defaults(&o->cli);
+    *n_rest = 0;
+    for (int i = 0; i < argc; i++) {
+        const char *s = argv[i];
+        const int r = render_cli_option(ctx, "render", argc, argv, &i, &o->cli);
+        if (r < 0) return APP_BAD_INPUT;
+        if (r > 0) continue;
+        const int has_value = i + 1 < argc;
+        if (strcmp(s, "--out") == 0 || strcmp(s, "-o") == 0) {
+            if (!has_value) goto need_value;
+            o->out = argv[++i];
+        } else if (strcmp(s, "--field") == 0) {
+            if (!has_value) goto need_value;
+            if (!rd_field_parse(argv[++i], &o->field)) {
+                report_bad_field(ctx, argv[i]);
+                return APP_BAD_INPUT;
+            }
+        } else if (strcmp(s, "--frames") == 0) {
+            o->frames = 1;
+        } else if (strcmp(s, "--overlay") == 0) {
+            if (!has_value) goto need_value;
+            if (!parse_int(argv[++i], 2, MAX_OVERLAY, &o->overlay)) {
+                fprintf(ctx->err, "render: --overlay %s: expected a number of load levels from 2 to %d\n", argv[i],
+                        MAX_OVERLAY);
+                return APP_BAD_INPUT;
+            }
+        } else if (strcmp(s, "--steps") == 0) {
+            if (!has_value) goto need_value;
+            if (!parse_int(argv[++i], 1, MAX_FRAMES, &o->steps)) {
+                fprintf(ctx->err, "render: --steps %s: expected an integer from 1 to %d\n", argv[i], MAX_FRAMES);
+                return APP_BAD_INPUT;
+            }
+        } else if (strcmp(s, "--range") == 0) {
+            if (!has_value) goto need_value;
+            char *end = NULL;
+            const char *v = argv[++i];
+            o->range[0] = strtod(v, &end);
+            if (end && *end == ':') o->range[1] = strtod(end + 1, &end);
+            if (!end || *end != '\0' || !isfinite(o->range[0]) || !isfinite(o->range[1]) ||
+                !(o->range[1] > o->range[0])) {
+                fprintf(ctx->err, "render: --range %s: expected MIN:MAX with MIN < MAX\n", v);
+                return APP_BAD_INPUT;
+            }
+            o->have_range = 1;
+        } else if (strcmp(s, "--json") == 0 || strcmp(s, "--samples") == 0) {
+            fprintf(ctx->err, "render: unknown option '%s'\n", s);
+            return APP_BAD_INPUT;
+        } else {
+            rest[(*n_rest)++] = argv[i];
+        }
+        continue;
+    need_value:
+        fprintf(ctx->err, "render: %s needs a value\n", s);
+        return APP_BAD_INPUT;
+    }
+    if (!o->out) {
+        fprintf(ctx->err, "render: --out DIR or --out FILE.png is required\n");
+        return APP_BAD_INPUT;
+    }
+    if (o->frames && o->overlay) {
+        fprintf(ctx->err, "render: --frames and --overlay exclude each other\n");
+        return APP_BAD_INPUT;
+    }
+    return APP_OK;
+}
+
+typedef struct {
+    app_ctx *ctx;
+    const scene_args *a;
+    const render_opts *o;
+    const ancf_scene_def *def;
+    rd_renderer *r;
+    char prefix[4096]; /* output path without ".png" */
+} render_job;
+
+/* Draws configurations and writes them to path with the scene's metadata. */
+static int draw_and_write(render_job *j, const rd_config *cfg, int n, const double *range, const double *box,
+                          const char *path, const char *title, const char *subtitle, rd_beam_info *info)
+{
+    rd_beam_view v;
+    rd_beam_view_defaults(&v);
+    v.configs = cfg;
+    v.n_configs = n;
+    v.field = j->o->field;
+    v.title = title;
+    v.subtitle = subtitle;
+    if (box) {
+        v.fixed_box = 1;
+        memcpy(v.box, box, sizeof v.box);
+    }
+    if (range) {
+        v.fixed_range = 1;
+        v.range[0] = range[0];
+        v.range[1] = range[1];
+    }
+    char err[512];
+    if (rd_draw_beam(j->r, &v, info, err, sizeof err) != ANCF_OK) {
+        fprintf(j->ctx->err, "render: %s\n", err);
+        return APP_FAILED;
+    }
+    char lf[64], el[32], fb[64], tt[300];
+    snprintf(lf, sizeof lf, "%.15g", cfg[n - 1].load_factor);
+    if (!title) {
+        snprintf(tt, sizeof tt, "%s: %s, load factor %s", j->def->name, rd_field_title(j->o->field), lf);
+        title = tt;
+    }
+    snprintf(el, sizeof el, "%d", cfg[n - 1].model->n_elements);
+    const rd_png_text meta[] = {
+        {"Title", title},
+        {"scene", j->def->name},
+        {"source", j->a->scene ? j->a->scene : "(default scene)"},
+        {"study", "static"},
+        {"load_factor", lf},
+        {"field", rd_field_name(j->o->field)},
+        {"formulation", describe_formulation(&j->def->formulation, fb, sizeof fb)},
+        {"elements", el},
+    };
+    return render_cli_write(j->ctx, "render", j->r, path, meta, (int)(sizeof meta / sizeof meta[0]),
+                            j->o->cli.png_level);
+}
+
+/* Saved states of a load-step sequence. */
+typedef struct {
+    int n, ndof, every, count;
+    double *q;      /* n * ndof */
+    double *lambda; /* n */
+} step_store;
+
+static int store_step(void *user, int k, double lambda, const double *q)
+{
+    step_store *s = user;
+    if (k % s->every != 0 || s->count >= s->n) return 0;
+    memcpy(s->q + (size_t)s->count * (size_t)s->ndof, q, (size_t)s->ndof * sizeof *q);
+    s->lambda[s->count++] = lambda;
+    return 0;
+}
+
+static int render_static(render_job *j)
+{
+    app_ctx *ctx = j->ctx;
+    const render_opts *o = j->o;
+    app_solved s;
+    int rc;
+    const double *range = o->have_range ? o->range : NULL;
+    if (!o->frames && !o->overlay && ctx->session && !j->a->scene && j->a->n_overrides == 0) {
+        /* In the REPL: draw the session's current state (after solve, step, ...) as it is. */
+        const app_session *ss = ctx->session;
+        rc = render_cli_renderer(ctx, "render", &o->cli, &j->r);
+        if (rc != APP_OK) return rc;
+        const rd_config cfg = {ss->model, ss->q, ss->lambda, NULL};
+        char path[4200];
+        snprintf(path, sizeof path, "%s.png", j->prefix);
+        rc = draw_and_write(j, &cfg, 1, range, NULL, path, NULL, NULL, NULL);
+        if (rc == APP_OK) fprintf(ctx->out, "wrote %s (%dx%d, state: %s)\n", path, o->cli.width, o->cli.height, ss->state);
+        return rc;
+    }
+    if (!o->frames && !o->overlay) {
+        rc = app_solve_static(ctx, "render", j->def, &s);
+        if (rc != APP_OK) {
+            if (rc == APP_FAILED) fprintf(ctx->err, "render: nothing written\n");
+            app_solved_free(&s);
+            return rc;
+        }
+        rc = render_cli_renderer(ctx, "render", &o->cli, &j->r);
+        if (rc == APP_OK) {
+            const rd_config cfg = {s.model, s.q, s.res.lambda, NULL};
+            char path[4200];
+            snprintf(path, sizeof path, "%s.png", j->prefix);
+            rc = draw_and_write(j, &cfg, 1, range, NULL, path, NULL, NULL, NULL);
+            if (rc == APP_OK) fprintf(ctx->out, "wrote %s (%dx%d)\n", path, o->cli.width, o->cli.height);
+        }
+        app_solved_free(&s);
+        return rc;
+    }
+    /* Load steps: --frames writes one image per step, --overlay K draws K levels in one. */
+    rc = app_solved_init(ctx, "render", j->def, &s);
+    if (rc != APP_OK) return rc;
+    const int steps = o->steps > 0 ? o->steps : (o->overlay ? o->overlay : (j->def->study.load_steps > 0 ? j->def->study.load_steps : 10));
+    step_store st = {0, s.model->ndof, 1, 0, NULL, NULL};
+    if (o->overlay) {
+        if (steps % o->overlay != 0) {
+            fprintf(ctx->err, "render: --steps %d must be a multiple of --overlay %d\n", steps, o->overlay);
+            app_solved_free(&s);
+            return APP_BAD_INPUT;
+        }
+        st.every = steps / o->overlay;
+    }
+    st.n = steps / st.every;
+    st.q = ancf_calloc((size_t)st.n * (size_t)st.ndof, sizeof *st.q);
+    st.lambda = ancf_calloc((size_t)st.n, sizeof *st.lambda);
+    rd_config *cfg = ancf_calloc((size_t)st.n, sizeof *cfg);
+    char(*labels)[48] = ancf_calloc((size_t)st.n, sizeof *labels);
+    if (!st.q || !st.lambda || !cfg || !labels) {
+        fprintf(ctx->err, "render: out of memory for %d states\n", st.n);
+        rc = APP_FAILED;
+        goto done;
+    }
+    rc = app_static_steps(ctx, "render", &s, steps, store_step, &st);
+    if (rc != APP_OK) {
+        fprintf(ctx->err, "render: nothing written\n");
+        goto done;
+    }
+    rc = render_cli_renderer(ctx, "render", &o->cli, &j->r);
+    if (rc != APP_OK) goto done;
+    for (int i = 0; i < st.n; i++) {
+        cfg[i] = (rd_config){s.model, st.q + (size_t)i * (size_t)st.ndof, st.lambda[i], NULL};
+        snprintf(labels[i], sizeof labels[i], "load factor %.3g", st.lambda[i]);
+    }
+    /* One colour bar for the whole sequence. */
+    double common[2] = {0, 0};
+    if (!range && o->field != RD_FIELD_NONE) {
+        rd_beam_view v;
+        rd_beam_view_defaults(&v);
+        v.configs = cfg;
+        v.n_configs = st.n;
+        v.field = o->field;
+        rd_beam_field_range(&v, &common[0], &common[1]);
+        if (common[1] > common[0]) {
+            const double big = fmax(fabs(common[0]), fabs(common[1]));
+            if (rd_field_is_signed(common[0], common[1])) common[0] = -(common[1] = big);
+            range = common;
+        }
+    }
+    char path[4200];
+    if (o->overlay) {
+        for (int i = 0; i < st.n; i++) cfg[i].label = labels[i];
+        char title[256];
+        snprintf(title, sizeof title, "%s: %d load levels%s%s", j->def->name, st.n,
+                 o->field != RD_FIELD_NONE ? ", " : "", o->field != RD_FIELD_NONE ? rd_field_title(o->field) : "");
+        char sub[512], fb[64];
+        int len = snprintf(sub, sizeof sub, "%s, %d elements; load factors",
+                           describe_formulation(&j->def->formulation, fb, sizeof fb), s.model->n_elements);
+        for (int i = 0; i < st.n && len > 0 && (size_t)len < sizeof sub; i++)
+            len += snprintf(sub + len, sizeof sub - (size_t)len, "%s %.3g", i ? "," : "", st.lambda[i]);
+        snprintf(path, sizeof path, "%s.png", j->prefix);
+        rc = draw_and_write(j, cfg, st.n, range, NULL, path, title, sub, NULL);
+        if (rc == APP_OK) fprintf(ctx->out, "wrote %s (%d load levels, %dx%d)\n", path, st.n, o->cli.width, o->cli.height);
+    } else {
+        /* One view for the whole sequence. */
+        rd_beam_view all;
+        rd_beam_view_defaults(&all);
+        all.configs = cfg;
+        all.n_configs = st.n;
+        double box[4];
+        rd_beam_bounds(&all, box);
+        for (int i = 0; i < st.n && rc == APP_OK; i++) {
+            snprintf(path, sizeof path, "%s_%06d.png", j->prefix, i + 1);
+            rc = draw_and_write(j, &cfg[i], 1, range, box, path, NULL, NULL, NULL);
+        }
+        if (rc == APP_OK)
+            fprintf(ctx->out, "wrote %d frames %s_%06d.png .. %s_%06d.png (%dx%d)\n", st.n, j->prefix, 1, j->prefix,
+                    st.n, o->cli.width, o->cli.height);
+    }
+done:
+    ancf_free(labels);
+    ancf_free(cfg);
+    ancf_free(st.lambda);
+    ancf_free(st.q);
+    app_solved_free(&s);
+    return rc;
+}
+
+int cmd_render(app_ctx *ctx, int argc, char **argv)
+{
+    render_opts o;
+    char **rest = ancf_calloc((size_t)argc + 1, sizeof *rest);
+    if (!rest) return APP_FAILED;
+    int n_rest = 0;
+    scene_args a;
+    ancf_scene_def def;
+    int rc = parse(ctx, argc, argv, &o, rest, &n_rest);
+    if (rc == APP_OK) rc = scene_args_parse(ctx, "render", n_rest, rest, &a);
+    if (rc == APP_OK) rc = render_cli_check_out(ctx, "render", o.out);
+    if (rc == APP_OK) rc = scene_args_load(ctx, &a, &def);
+    if (rc != APP_OK) {
+        ancf_free(rest);
+        return rc;
+    }
+    render_job j;
+    memset(&j, 0, sizeof j);
+    j.ctx = ctx;
+    j.a = &a;
+    j.o = &o;
+    j.def = &def;
+    if (render_cli_is_file(o.out)) {
+        snprintf(j.prefix, sizeof j.prefix, "%.*s", (int)(strlen(o.out) - 4), o.out);
+    } else {
+        char name[ANCF_NAME_MAX];
+        render_cli_safe_name(def.name, name, sizeof name);
+        const size_t len = strlen(o.out);
+        snprintf(j.prefix, sizeof j.prefix, "%s%s%s%s%s", o.out, len && o.out[len - 1] == '/' ? "" : "/", name,
+                 o.overlay ? "_overlay" : "", o.field != RD_FIELD_NONE ? "_" : "");
+        if (o.field != RD_FIELD_NONE) {
+            const size_t pl = strlen(j.prefix);
+            snprintf(j.prefix + pl, sizeof j.prefix - pl, "%s", rd_field_name(o.field));
+        }
+    }
+    switch (def.study.type) {
+    case ANCF_STUDY_STATIC: rc = render_static(&j); break;
+    default:
+        fprintf(ctx->err, "render: drawing this study type is not supported yet (static studies are)\n");
+        rc = APP_BAD_INPUT;
+        break;
+    }
+    rd_renderer_free(j.r);
+    ancf_free(rest);
+    return rc;
+}

@@ -1,0 +1,137 @@
+/* Quiet static solves and load-step sequences for render and plot; the elastica recogniser. */
+#include "scene_solve.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "core/alloc.h"
+
+int app_solved_init(app_ctx *ctx, const char *cmd, const ancf_scene_def *def, app_solved *out)
+{
+    memset(out, 0, sizeof *out);
+    char err[512];
+    if (ancf_model_build(def, &out->model, err, sizeof err) != ANCF_OK) {
+        fprintf(ctx->err, "%s: %s\n", cmd, err);
+        return APP_BAD_INPUT;
+    }
+    const ancf_status st = ancf_newton_init(&out->nw, out->model, ancf_linsolver_find(def->study.linear_solver));
+    if (st != ANCF_OK) {
+        fprintf(ctx->err, "%s: cannot set up the solver: %s\n", cmd, ancf_status_str(st));
+        ancf_model_free(out->model);
+        out->model = NULL;
+        return APP_FAILED;
+    }
+    out->u = ancf_calloc((size_t)out->model->neq + 1, sizeof *out->u);
+    if (!out->u) {
+        fprintf(ctx->err, "%s: out of memory\n", cmd);
+        app_solved_free(out);
+        return APP_FAILED;
+    }
+    out->q = out->nw.q;
+    ancf_model_expand(out->model, out->u, out->q);
+    return APP_OK;
+}
+
+int app_solve_static(app_ctx *ctx, const char *cmd, const ancf_scene_def *def, app_solved *out)
+{
+    int rc = app_solved_init(ctx, cmd, def, out);
+    if (rc != APP_OK) return rc;
+    ancf_static_options opt;
+    ancf_static_options_from_def(&def->study, &opt);
+    const ancf_status st = ancf_static_solve(&out->nw, &opt, out->u, &out->res);
+    ancf_model_expand(out->model, out->u, out->q);
+    if (!out->res.converged) {
+        fprintf(ctx->err, "%s: static solve failed: %s (last converged load factor %.6g)\n", cmd,
+                ancf_status_str(st), out->res.lambda);
+        return APP_FAILED;
+    }
+    return APP_OK;
+}
+
+/* Newton from the converged state u at l0 to l1, bisecting on failure. */
+static ancf_status solve_to(app_solved *s, double *u_save, double l0, double l1, int depth)
+{
+    const ancf_study_def *d = &s->model->def.study;
+    const double tol = d->tolerance > 0 ? d->tolerance : 1e-10;
+    const int maxit = d->max_iterations > 0 ? d->max_iterations : 25;
+    const size_t n = (size_t)s->model->neq;
+    memcpy(u_save, s->u, n * sizeof *u_save);
+    ancf_newton_report rep;
+    ancf_status st = ancf_newton_solve(&s->nw, s->u, l1, tol, maxit, &rep);
+    if (st == ANCF_OK) return st;
+    memcpy(s->u, u_save, n * sizeof *u_save);
+    if (depth >= 20 || st == ANCF_ERR_NOMEM) return st;
+    const double mid = 0.5 * (l0 + l1);
+    st = solve_to(s, u_save, l0, mid, depth + 1);
+    if (st != ANCF_OK) return st;
+    return solve_to(s, u_save, mid, l1, depth + 1);
+}
+
+int app_static_steps(app_ctx *ctx, const char *cmd, app_solved *s, int steps, app_step_fn fn, void *user)
+{
+    double *u_save = ancf_calloc((size_t)s->model->neq + 1, sizeof *u_save);
+    if (!u_save) {
+        fprintf(ctx->err, "%s: out of memory\n", cmd);
+        return APP_FAILED;
+    }
+    double lambda = 0;
+    int rc = APP_OK;
+    for (int k = 1; k <= steps; k++) {
+        const double target = (double)k / steps;
+        const ancf_status st = solve_to(s, u_save, lambda, target, 0);
+        if (st != ANCF_OK) {
+            fprintf(ctx->err, "%s: load step %d (load factor %.6g) failed: %s\n", cmd, k, target, ancf_status_str(st));
+            rc = APP_FAILED;
+            break;
+        }
+        lambda = target;
+        ancf_model_expand(s->model, s->u, s->q);
+        s->res.lambda = lambda;
+        s->res.converged = k == steps;
+        if (fn && fn(user, k, lambda, s->q)) {
+            rc = APP_FAILED;
+            break;
+        }
+    }
+    ancf_model_expand(s->model, s->u, s->q);
+    ancf_free(u_save);
+    return rc;
+}
+
+void app_solved_free(app_solved *s)
+{
+    if (s->model) ancf_newton_free(&s->nw);
+    ancf_free(s->u);
+    ancf_model_free(s->model);
+    memset(s, 0, sizeof *s);
+}
+
+int app_elastica_problem(const ancf_scene_def *d, ancf_elastica_problem *p, double start[2], double t[2],
+                         const char **why)
+{
+    if (d->geometry.type != ANCF_GEOM_LINE) {
+        *why = "the elastica reference needs a straight (line) beam";
+        return 0;
+    }
+    if (d->n_supports != 1 || d->supports[0].type != ANCF_SUPPORT_CLAMPED || d->supports[0].at.kind != ANCF_AT_START) {
+        *why = "the elastica reference needs exactly one support: clamped at the start";
+        return 0;
+    }
+    if (d->n_loads != 1 || d->loads[0].type != ANCF_LOAD_FORCE || d->loads[0].at.kind != ANCF_AT_END) {
+        *why = "the elastica reference needs exactly one load: a force at the end";
+        return 0;
+    }
+    const double dx = d->geometry.end[0] - d->geometry.start[0], dy = d->geometry.end[1] - d->geometry.start[1];
+    const double L = hypot(dx, dy);
+    t[0] = dx / L;
+    t[1] = dy / L;
+    start[0] = d->geometry.start[0];
+    start[1] = d->geometry.start[1];
+    const double *F = d->loads[0].value;
+    p->length = L;
+    p->EA = d->section.EA;
+    p->EI = d->section.EI;
+    p->force[0] = F[0] * t[0] + F[1] * t[1];
+    p->force[1] = -F[0] * t[1] + F[1] * t[0];
+    return 1;
+}
