@@ -9,6 +9,7 @@
 #include "app.h"
 #include "core/alloc.h"
 #include "describe.h"
+#include "progress.h"
 #include "render_cli.h"
 #include "scene_args.h"
 #include "scene_solve.h"
@@ -303,10 +304,19 @@ static int render_static(render_job *j)
         all.n_configs = st.n;
         double box[4];
         rd_beam_bounds(&all, box);
+        app_progress bar;
+        app_progress_begin(&bar, ctx->err, "frames");
         for (int i = 0; i < st.n && rc == APP_OK; i++) {
+            if (app_interrupted()) { /* the frames written so far stay; each one is complete */
+                fprintf(ctx->err, "render: interrupted after %d of %d frames\n", i, st.n);
+                rc = APP_FAILED;
+                break;
+            }
             snprintf(path, sizeof path, "%s_%06d.png", j->prefix, i + 1);
             rc = draw_and_write(j, &cfg[i], 1, range, box, path, NULL, NULL, NULL);
+            app_progress_update(&bar, (double)(i + 1) / st.n, i + 1, NULL);
         }
+        app_progress_end(&bar);
         if (rc == APP_OK)
             fprintf(ctx->out, "wrote %d frames %s_%06d.png .. %s_%06d.png (%dx%d)\n", st.n, j->prefix, 1, j->prefix,
                     st.n, o->cli.width, o->cli.height);
