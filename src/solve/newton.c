@@ -111,7 +111,10 @@ ancf_status ancf_newton_solve(ancf_newton *nw, double *u, double lambda, double 
         if (!isfinite(rn)) return ANCF_ERR_NOT_FINITE;
         if (it == 0) r0 = rn;
         const int res_ok = rn <= fmax(tol * fref, floor);
-        if (res_ok && (it == 0 ? rn <= floor : inc <= tol)) return ANCF_OK;
+        /* Without a Newton update only an exactly balanced state is accepted: the floor is a
+           bound, far above the actual round-off on fine meshes, and a load increment can
+           fall below it. */
+        if (res_ok && (it == 0 ? rn == 0.0 : inc <= tol)) return ANCF_OK;
         if (it > 0 && rn > 1e8 * fmax(r0, floor)) return ANCF_ERR_DIVERGED;
         if (it >= max_iter) return ANCF_ERR_MAX_ITER;
         double t0 = ancf_now();

@@ -196,6 +196,29 @@ int main(void)
         ancf_model_free(m);
     }
 
+    /* A load increment below the residual's round-off floor still gets a Newton update: the
+       floor is a bound and must not stand in for convergence (regression: fine meshes with
+       growing load steps accepted unconverged states). */
+    {
+        cantilever(&d, 64, 0.0, 1293750.0);
+        ancf_model *m;
+        char err[256];
+        ENSURE(ancf_model_build(&d, &m, err, sizeof err) == ANCF_OK);
+        ancf_newton nw;
+        ENSURE(ancf_newton_init(&nw, m, NULL) == ANCF_OK);
+        double *u = ancf_calloc((size_t)m->neq, sizeof *u);
+        ancf_newton_report rep;
+        ENSURE(ancf_newton_solve(&nw, u, 0.5, 1e-10, 25, &rep) == ANCF_OK);
+        double floor_, rn;
+        ancf_newton_residual(&nw, u, 0.5 + 1e-9, &rn, &floor_);
+        ENSURE(rn < floor_); /* the premise: the increment's residual is below the floor */
+        ENSURE(ancf_newton_solve(&nw, u, 0.5 + 1e-9, 1e-10, 25, &rep) == ANCF_OK);
+        ENSURE(rep.iterations >= 1);
+        ancf_free(u);
+        ancf_newton_free(&nw);
+        ancf_model_free(m);
+    }
+
     /* No supports: singular tangent, reported as such, no crash; state stays the reference. */
     {
         cantilever(&d, 4, 0.0, 1000.0);
