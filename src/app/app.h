@@ -52,6 +52,12 @@ int cmd_probe(app_ctx *ctx, int argc, char **argv);
 int cmd_export(app_ctx *ctx, int argc, char **argv);
 int cmd_save(app_ctx *ctx, int argc, char **argv);
 int cmd_quit(app_ctx *ctx, int argc, char **argv);
+/* cmd_session_studies.c: studies on the session's scene; they report and leave the state. */
+int cmd_eigen(app_ctx *ctx, int argc, char **argv);
+int cmd_path(app_ctx *ctx, int argc, char **argv);
+/* `run`: in the REPL on a dynamic scene without SCENE, `run [until T]` integrates the session's
+   scene (to T); otherwise cmd_run. */
+int cmd_run_session(app_ctx *ctx, int argc, char **argv);
 int cmd_render(app_ctx *ctx, int argc, char **argv); /* cmd_render.c: draw a scene's result */
 int cmd_plot(app_ctx *ctx, int argc, char **argv);   /* cmd_plot.c: line charts of results */
 

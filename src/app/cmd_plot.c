@@ -1,7 +1,8 @@
 /* `ancf plot [SCENE] KIND --out FILE.png [--formulations LIST] [--elements LIST] [--steps K]
    [--size WxH] [--backend B] [--png-level L] [--set PATH=VALUE]...`: line charts of results:
    N(x) / M(x) for several formulations against the elastica, convergence against the
-   elastica with fitted orders, error against CPU time, load against displacement. */
+   elastica with fitted orders, error against CPU time, load against displacement, energy
+   over time of a dynamic study. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -417,6 +418,88 @@ static int plot_load_displacement(plot_job *j)
     return rc;
 }
 
+/* Energies of a dynamic run at its output times. */
+typedef struct {
+    long n, cap;
+    double *mem; /* 6 x cap: t, kinetic, strain, gravity, work, total */
+    int failed;
+} en_store;
+
+static void en_keep(void *user, const ancf_dyn_state *s)
+{
+    en_store *e = user;
+    if (e->n >= e->cap) {
+        const long cap = e->cap ? 2 * e->cap : 256;
+        double *mem = ancf_malloc(6 * (size_t)cap * sizeof *mem);
+        if (!mem) {
+            e->failed = 1;
+            return;
+        }
+        for (int c = 0; c < 6 && e->n > 0; c++)
+            memcpy(mem + (size_t)c * (size_t)cap, e->mem + (size_t)c * (size_t)e->cap, (size_t)e->n * sizeof *mem);
+        ancf_free(e->mem);
+        e->mem = mem;
+        e->cap = cap;
+    }
+    const double v[6] = {s->t, s->energy.kinetic, s->energy.strain, s->energy.gravity, s->energy.work, s->energy.total};
+    for (int c = 0; c < 6; c++) e->mem[(size_t)c * (size_t)e->cap + (size_t)e->n] = v[c];
+    e->n++;
+}
+
+/* Kinetic, strain, gravity (and external work when there is any) and total energy over the
+   time of the scene's dynamic study. */
+static int plot_energy(plot_job *j)
+{
+    if (j->def.study.type != ANCF_STUDY_DYNAMIC) {
+        fprintf(j->ctx->err, "plot energy: scene '%s' has no dynamic study (study.type \"dynamic\")\n", j->def.name);
+        return APP_BAD_INPUT;
+    }
+    char err[512];
+    ancf_model *m = NULL;
+    if (ancf_model_build(&j->def, &m, err, sizeof err) != ANCF_OK) {
+        fprintf(j->ctx->err, "plot: %s\n", err);
+        return APP_BAD_INPUT;
+    }
+    en_store e = {0, 0, NULL, 0};
+    int rc = app_run_dynamic(j->ctx, "plot", m, 0, en_keep, &e);
+    if (e.failed) {
+        fprintf(j->ctx->err, "plot: out of memory for the energy series\n");
+        rc = APP_FAILED;
+    }
+    if (rc == APP_OK && e.n < 2) {
+        fprintf(j->ctx->err, "plot energy: the run has fewer than two output times\n");
+        rc = APP_FAILED;
+    }
+    if (rc == APP_OK) {
+        const size_t c = (size_t)e.cap;
+        const double *t = e.mem;
+        int has_work = 0;
+        for (long i = 0; i < e.n; i++)
+            if (e.mem[4 * c + (size_t)i] != 0) has_work = 1;
+        rd_series ser[5];
+        int ns = 0;
+        ser[ns++] = (rd_series){t, e.mem + 5 * c, (int)e.n, "total", -1, RD_LINE_SOLID, RD_MARK_NONE, 3};
+        ser[ns++] = (rd_series){t, e.mem + 1 * c, (int)e.n, "kinetic", 0, RD_LINE_SOLID, RD_MARK_NONE, 0};
+        ser[ns++] = (rd_series){t, e.mem + 2 * c, (int)e.n, "strain", 1, RD_LINE_SOLID, RD_MARK_NONE, 0};
+        ser[ns++] = (rd_series){t, e.mem + 3 * c, (int)e.n, "gravity", 2, RD_LINE_SOLID, RD_MARK_NONE, 0};
+        if (has_work) ser[ns++] = (rd_series){t, e.mem + 4 * c, (int)e.n, "work of loads", 3, RD_LINE_DASHED, RD_MARK_NONE, 0};
+        const ancf_dynamic_def *dd = &j->def.study.dynamic;
+        static const char *const integ[] = {"trapezoidal", "generalized-alpha", "explicit"};
+        char title[256], sub[256], note[128];
+        snprintf(title, sizeof title, "%s: energy over time", j->def.name);
+        snprintf(sub, sizeof sub, "%d elements, %s, dt %.3g s; total = kinetic + strain + gravity%s", m->n_elements,
+                 integ[dd->integrator >= 0 && dd->integrator < 3 ? dd->integrator : 0], dd->dt,
+                 has_work ? " - work" : "");
+        snprintf(note, sizeof note, "total drift %.3g J", e.mem[5 * c + (size_t)e.n - 1] - e.mem[5 * c]);
+        const char *notes[1] = {note};
+        const rd_plot p = {title, sub, "time", "s", "energy", "J", 0, 0, ser, ns, notes, 1};
+        rc = draw_write(j, &p);
+    }
+    ancf_free(e.mem);
+    ancf_model_free(m);
+    return rc;
+}
+
 /* --- command ---------------------------------------------------------------------------------------- */
 
 typedef struct {
@@ -431,6 +514,7 @@ static const plot_kind k_kinds[] = {
     {"convergence", plot_convergence, "tip error against the elastica over elements (log-log), fitted orders"},
     {"error-time", plot_error_time, "tip error against the solve's wall time (log-log)"},
     {"load-displacement", plot_load_displacement, "load against the loaded point's displacement, equal load steps"},
+    {"energy", plot_energy, "kinetic, strain, gravity and total energy over time (dynamic study)"},
     {NULL, NULL, NULL},
 };
 

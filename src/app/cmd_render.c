@@ -1,6 +1,8 @@
 /* `ancf render SCENE --out DIR|FILE [--field F] [--frames | --overlay K] [--steps K]
-   [--size WxH] [--backend B] [--png-level L] [--range MIN:MAX]`: solve the scene's study and
-   draw the result (one image, one image per load step, or load steps overlaid). In the REPL,
+   [--mode K] [--time T] [--size WxH] [--backend B] [--png-level L] [--range MIN:MAX]`: solve
+   the scene's study and draw the result (static: one image, one image per load step, or load
+   steps overlaid; path: the equilibria at the reported loads overlaid; eigen: a mode shape;
+   dynamic: the final state, the state at T, or a frame per output time). In the REPL,
    without SCENE and --set, a single image shows the session's current state instead. */
 #include <math.h>
 #include <stdlib.h>
@@ -14,6 +16,8 @@
 #include "scene_args.h"
 #include "scene_solve.h"
 #include "session.h"
+#include "solve/modal.h"
+#include "solve/path.h"
 
 #define MAX_FRAMES 10000
 #define MAX_OVERLAY 12
@@ -22,6 +26,8 @@ typedef struct {
     const char *out;
     rd_field field;
     int frames, overlay, steps;
+    int mode;    /* eigen: elastic mode to draw (1-based; 0 = 1) */
+    double time; /* dynamic: time of the drawn state (< 0 = the final state) */
     int have_range;
     double range[2];
     render_cli cli;
@@ -60,6 +66,7 @@ static int parse(app_ctx *ctx, int argc, char **argv, render_opts *o, char **res
     memset(o, 0, sizeof *o);
     o->field = RD_FIELD_M;
     render_cli_defaults(&o->cli);
+    o->time = -1;
     *n_rest = 0;
     for (int i = 0; i < argc; i++) {
         const char *s = argv[i];
@@ -89,6 +96,20 @@ static int parse(app_ctx *ctx, int argc, char **argv, render_opts *o, char **res
             if (!has_value) goto need_value;
             if (!parse_int(argv[++i], 1, MAX_FRAMES, &o->steps)) {
                 fprintf(ctx->err, "render: --steps %s: expected an integer from 1 to %d\n", argv[i], MAX_FRAMES);
+                return APP_BAD_INPUT;
+            }
+        } else if (strcmp(s, "--mode") == 0) {
+            if (!has_value) goto need_value;
+            if (!parse_int(argv[++i], 1, 1000, &o->mode)) {
+                fprintf(ctx->err, "render: --mode %s: expected a mode number from 1 to 1000\n", argv[i]);
+                return APP_BAD_INPUT;
+            }
+        } else if (strcmp(s, "--time") == 0) {
+            if (!has_value) goto need_value;
+            char *end = NULL;
+            o->time = strtod(argv[++i], &end);
+            if (!end || *end != '\0' || end == argv[i] || !isfinite(o->time) || o->time < 0) {
+                fprintf(ctx->err, "render: --time %s: expected a time >= 0 in seconds\n", argv[i]);
                 return APP_BAD_INPUT;
             }
         } else if (strcmp(s, "--range") == 0) {
@@ -131,6 +152,9 @@ typedef struct {
     const render_opts *o;
     const ancf_scene_def *def;
     rd_renderer *r;
+    const char *study; /* PNG metadata: "static", "path", "eigen", "dynamic" */
+    char time[32];     /* PNG metadata of a dynamic state ("" = none) */
+    int out_is_file;   /* --out names the file (prefix + ".png") rather than a directory */
     char prefix[4096]; /* output path without ".png" */
 } render_job;
 
@@ -170,8 +194,8 @@ static int draw_and_write(render_job *j, const rd_config *cfg, int n, const doub
         {"Title", title},
         {"scene", j->def->name},
         {"source", j->a->scene ? j->a->scene : "(default scene)"},
-        {"study", "static"},
-        {"load_factor", lf},
+        {"study", j->study},
+        {j->time[0] ? "time" : "load_factor", j->time[0] ? j->time : lf},
         {"field", rd_field_name(j->o->field)},
         {"formulation", describe_formulation(&j->def->formulation, fb, sizeof fb)},
         {"elements", el},
@@ -330,6 +354,288 @@ done:
     return rc;
 }
 
+/* Eigen scene: the elastic mode o->mode (1 by default), amplitude-scaled (study.amplitude x
+   the beam length), over the ghosted reference (or the static state it vibrates about). */
+static int render_eigen(render_job *j)
+{
+    app_ctx *ctx = j->ctx;
+    const render_opts *o = j->o;
+    const ancf_eigen_def *e = &j->def->study.eigen;
+    app_solved s;
+    int rc = e->about_static ? app_solve_static(ctx, "render", j->def, &s) : app_solved_init(ctx, "render", j->def, &s);
+    if (rc != APP_OK) {
+        app_solved_free(&s);
+        return rc;
+    }
+    const ancf_model *m = s.model;
+    ancf_modal_options mo;
+    ancf_modal_options_default(&mo);
+    const int want = o->mode > 0 ? o->mode : 1;
+    mo.modes = want > e->modes ? want : (e->modes > 0 ? e->modes : 1);
+    if (strcmp(e->solver, "dense") == 0) mo.eig.method = ANCF_EIGEN_DENSE;
+    else if (strcmp(e->solver, "sparse") == 0) mo.eig.method = ANCF_EIGEN_SPARSE;
+    if (e->shift < 0) mo.shift = e->shift;
+    if (e->rigid_tolerance > 0) mo.rigid_rtol = e->rigid_tolerance;
+    if (e->degenerate_tolerance > 0) mo.degenerate_rtol = e->degenerate_tolerance;
+    ancf_modal_result mr;
+    memset(&mr, 0, sizeof mr);
+    double *q = ancf_calloc((size_t)m->ndof + 1, sizeof *q);
+    double *work = ancf_calloc((size_t)m->neq + 1, sizeof *work);
+    if (!q || !work) {
+        fprintf(ctx->err, "render: out of memory\n");
+        rc = APP_FAILED;
+        goto done;
+    }
+    const ancf_status st = ancf_modal_solve(m, e->about_static ? s.q : NULL, e->about_static ? 1.0 : 0.0, &mo, &mr);
+    if (st != ANCF_OK) {
+        fprintf(ctx->err, "render: vibration modes failed: %s; nothing written\n", ancf_status_str(st));
+        rc = APP_FAILED;
+        goto done;
+    }
+    if (want > mr.n_modes) {
+        fprintf(ctx->err, "render: --mode %d: the scene has %d elastic modes\n", want, mr.n_modes);
+        rc = APP_BAD_INPUT;
+        goto done;
+    }
+    const ancf_modal_mode *g = &mr.modes[want - 1];
+    const double *phi = mr.vectors + (size_t)g->first * (size_t)m->neq;
+    const double amp = (e->amplitude > 0 ? e->amplitude : 0.05) * m->length;
+    ancf_modal_shape(m, e->about_static ? s.u : NULL, phi, amp, work, q);
+    rc = render_cli_renderer(ctx, "render", &o->cli, &j->r);
+    if (rc != APP_OK) goto done;
+    char title[256], sub[512], fb[64], path[4200];
+    snprintf(title, sizeof title, "%s: elastic mode %d, %.6g Hz%s", j->def->name, want, g->frequency_hz,
+             g->multiplicity > 1 ? " (degenerate pair)" : "");
+    snprintf(sub, sizeof sub, "%s, %d elements; about the %s; shape scaled to a largest nodal displacement of %.3g m%s%s",
+             describe_formulation(&j->def->formulation, fb, sizeof fb), m->n_elements,
+             e->about_static ? "static state" : "reference", amp, o->field != RD_FIELD_NONE ? "; " : "",
+             o->field != RD_FIELD_NONE ? rd_field_title(o->field) : "");
+    const rd_config cfg = {m, q, e->about_static ? 1.0 : 0.0, NULL};
+    if (j->out_is_file) snprintf(path, sizeof path, "%s.png", j->prefix);
+    else snprintf(path, sizeof path, "%s_mode%d.png", j->prefix, want);
+    rc = draw_and_write(j, &cfg, 1, o->have_range ? o->range : NULL, NULL, path, title, sub, NULL);
+    if (rc == APP_OK) fprintf(ctx->out, "wrote %s (mode %d, %.6g Hz, %dx%d)\n", path, want, g->frequency_hz, o->cli.width, o->cli.height);
+done:
+    ancf_modal_result_free(&mr);
+    ancf_free(work);
+    ancf_free(q);
+    app_solved_free(&s);
+    return rc;
+}
+
+/* Path scene: the equilibria at the reported loads overlaid on the ghosted reference. */
+static int render_path(render_job *j)
+{
+    app_ctx *ctx = j->ctx;
+    const render_opts *o = j->o;
+    app_solved s;
+    int rc = app_solved_init(ctx, "render", j->def, &s);
+    if (rc != APP_OK) return rc;
+    const ancf_model *m = s.model;
+    double *q = ancf_calloc((size_t)MAX_OVERLAY * (size_t)m->ndof, sizeof *q);
+    double lambda[MAX_OVERLAY];
+    rd_config cfg[MAX_OVERLAY];
+    char labels[MAX_OVERLAY][64];
+    int n = 0;
+    if (!q) {
+        fprintf(ctx->err, "render: out of memory\n");
+        app_solved_free(&s);
+        return APP_FAILED;
+    }
+    rc = app_path_equilibria(ctx, "render", &s, MAX_OVERLAY, q, lambda, &n);
+    if (rc == APP_OK && n == 0) {
+        fprintf(ctx->err, "render: the path passes none of the loads in study.report_loads; nothing to draw\n");
+        rc = APP_FAILED;
+    }
+    if (rc != APP_OK) {
+        fprintf(ctx->err, "render: nothing written\n");
+        goto done;
+    }
+    const double ref = ancf_path_reference_load(j->def);
+    for (int i = 0; i < n; i++) {
+        snprintf(labels[i], sizeof labels[i], "equilibrium %d at %.4g N", i + 1, lambda[i] * ref);
+        cfg[i] = (rd_config){m, q + (size_t)i * (size_t)m->ndof, lambda[i], labels[i]};
+    }
+    rc = render_cli_renderer(ctx, "render", &o->cli, &j->r);
+    if (rc != APP_OK) goto done;
+    double common[2];
+    const double *range = o->have_range ? o->range : NULL;
+    if (!range && o->field != RD_FIELD_NONE) {
+        rd_beam_view v;
+        rd_beam_view_defaults(&v);
+        v.configs = cfg;
+        v.n_configs = n;
+        v.field = o->field;
+        rd_beam_field_range(&v, &common[0], &common[1]);
+        if (common[1] > common[0]) {
+            const double big = fmax(fabs(common[0]), fabs(common[1]));
+            if (rd_field_is_signed(common[0], common[1])) common[0] = -(common[1] = big);
+            range = common;
+        }
+    }
+    char title[256], sub[512], fb[64], path[4200];
+    snprintf(title, sizeof title, "%s: %d equilibria at %.4g N%s%s", j->def->name, n, lambda[0] * ref,
+             o->field != RD_FIELD_NONE ? ", " : "", o->field != RD_FIELD_NONE ? rd_field_title(o->field) : "");
+    snprintf(sub, sizeof sub, "%s, %d elements; path following (study.report_loads), reference ghosted",
+             describe_formulation(&j->def->formulation, fb, sizeof fb), m->n_elements);
+    snprintf(path, sizeof path, "%s.png", j->prefix);
+    rc = draw_and_write(j, cfg, n, range, NULL, path, title, sub, NULL);
+    if (rc == APP_OK) fprintf(ctx->out, "wrote %s (%d equilibria, %dx%d)\n", path, n, o->cli.width, o->cli.height);
+done:
+    ancf_free(q);
+    app_solved_free(&s);
+    return rc;
+}
+
+/* States of a dynamic run kept for drawing: all output times (frames) or the one closest
+   to the requested time (or the last one). */
+typedef struct {
+    int ndof, all;
+    double want;     /* < 0: the last state */
+    long n, cap;
+    double *q, *t;   /* cap x ndof, cap */
+    int failed;      /* out of memory */
+} dyn_store;
+
+static void dyn_keep(void *user, const ancf_dyn_state *st)
+{
+    dyn_store *d = user;
+    long k = 0;
+    if (d->all) {
+        if (d->n >= d->cap) {
+            const long cap = d->cap ? 2 * d->cap : 64;
+            double *q = ancf_malloc((size_t)cap * (size_t)d->ndof * sizeof *q);
+            double *t = ancf_malloc((size_t)cap * sizeof *t);
+            if (!q || !t) {
+                ancf_free(q);
+                ancf_free(t);
+                d->failed = 1;
+                return;
+            }
+            if (d->n > 0) {
+                memcpy(q, d->q, (size_t)d->n * (size_t)d->ndof * sizeof *q);
+                memcpy(t, d->t, (size_t)d->n * sizeof *t);
+            }
+            ancf_free(d->q);
+            ancf_free(d->t);
+            d->q = q;
+            d->t = t;
+            d->cap = cap;
+        }
+        k = d->n++;
+    } else {
+        if (d->n > 0 && d->want >= 0 && fabs(st->t - d->want) >= fabs(d->t[0] - d->want)) return;
+        d->n = 1;
+    }
+    memcpy(d->q + (size_t)k * (size_t)d->ndof, st->q, (size_t)d->ndof * sizeof *st->q);
+    d->t[k] = st->t;
+}
+
+/* Dynamic scene: --frames writes a frame per output time (one view and colour bar for all);
+   otherwise the state at --time T (the output time closest to it) or the final state. */
+static int render_dynamic(render_job *j)
+{
+    app_ctx *ctx = j->ctx;
+    const render_opts *o = j->o;
+    char err[512];
+    ancf_model *m = NULL;
+    if (ancf_model_build(j->def, &m, err, sizeof err) != ANCF_OK) {
+        fprintf(ctx->err, "render: %s\n", err);
+        return APP_BAD_INPUT;
+    }
+    dyn_store d = {m->ndof, o->frames, o->time, 0, 0, NULL, NULL, 0};
+    if (!o->frames) {
+        d.cap = 1;
+        d.q = ancf_calloc((size_t)m->ndof, sizeof *d.q);
+        d.t = ancf_calloc(1, sizeof *d.t);
+        if (!d.q || !d.t) d.failed = 1;
+    }
+    int rc = d.failed ? APP_FAILED : APP_OK;
+    if (rc == APP_OK) {
+        const double t_end = o->time >= 0 ? o->time : 0;
+        if (o->time >= 0 && o->time == 0) {
+            memcpy(d.q, m->q0, (size_t)m->ndof * sizeof *d.q);
+            d.n = 1;
+        } else {
+            rc = app_run_dynamic(ctx, "render", m, t_end, dyn_keep, &d);
+        }
+    }
+    if (d.failed) {
+        fprintf(ctx->err, "render: out of memory for the states\n");
+        rc = APP_FAILED;
+    }
+    if (rc != APP_OK || d.n == 0) {
+        fprintf(ctx->err, "render: nothing written\n");
+        rc = rc == APP_OK ? APP_FAILED : rc;
+        goto done;
+    }
+    rc = render_cli_renderer(ctx, "render", &o->cli, &j->r);
+    if (rc != APP_OK) goto done;
+    rd_config *cfg = ancf_calloc((size_t)d.n, sizeof *cfg);
+    if (!cfg) {
+        fprintf(ctx->err, "render: out of memory\n");
+        rc = APP_FAILED;
+        goto done;
+    }
+    for (long i = 0; i < d.n; i++) cfg[i] = (rd_config){m, d.q + (size_t)i * (size_t)m->ndof, 1.0, NULL};
+    double common[2], box[4];
+    const double *range = o->have_range ? o->range : NULL;
+    const double *fbox = NULL;
+    if (o->frames) { /* one view and one colour bar for the whole animation */
+        rd_beam_view v;
+        rd_beam_view_defaults(&v);
+        v.configs = cfg;
+        v.n_configs = (int)d.n;
+        v.field = o->field;
+        rd_beam_bounds(&v, box);
+        fbox = box;
+        if (!range && o->field != RD_FIELD_NONE) {
+            rd_beam_field_range(&v, &common[0], &common[1]);
+            if (common[1] > common[0]) {
+                const double big = fmax(fabs(common[0]), fabs(common[1]));
+                if (rd_field_is_signed(common[0], common[1])) common[0] = -(common[1] = big);
+                range = common;
+            }
+        }
+    }
+    char title[256], sub[512], fb[64], path[4200];
+    const ancf_dynamic_def *dd = &j->def->study.dynamic;
+    static const char *const integ[] = {"trapezoidal", "generalized-alpha", "explicit"};
+    snprintf(sub, sizeof sub, "%s, %d elements; %s, dt %.3g s%s%s",
+             describe_formulation(&j->def->formulation, fb, sizeof fb), m->n_elements,
+             integ[dd->integrator >= 0 && dd->integrator < 3 ? dd->integrator : 0], dd->dt,
+             o->field != RD_FIELD_NONE ? "; " : "", o->field != RD_FIELD_NONE ? rd_field_title(o->field) : "");
+    app_progress bar;
+    if (o->frames) app_progress_begin(&bar, ctx->err, "frames");
+    for (long i = 0; i < d.n && rc == APP_OK; i++) {
+        if (o->frames && app_interrupted()) {
+            fprintf(ctx->err, "render: interrupted after %ld of %ld frames\n", i, d.n);
+            rc = APP_FAILED;
+            break;
+        }
+        snprintf(j->time, sizeof j->time, "%.9g", d.t[i]);
+        snprintf(title, sizeof title, "%s: t = %.4f s", j->def->name, d.t[i]);
+        if (o->frames) snprintf(path, sizeof path, "%s_%06ld.png", j->prefix, i + 1);
+        else snprintf(path, sizeof path, "%s.png", j->prefix);
+        rc = draw_and_write(j, &cfg[i], 1, range, fbox, path, title, sub, NULL);
+        if (o->frames) app_progress_update(&bar, (double)(i + 1) / (double)d.n, i + 1, NULL);
+    }
+    if (o->frames) app_progress_end(&bar);
+    if (rc == APP_OK) {
+        if (o->frames)
+            fprintf(ctx->out, "wrote %ld frames %s_%06d.png .. %s_%06ld.png (%dx%d)\n", d.n, j->prefix, 1, j->prefix,
+                    d.n, o->cli.width, o->cli.height);
+        else
+            fprintf(ctx->out, "wrote %s (t = %.6g s, %dx%d)\n", path, d.t[0], o->cli.width, o->cli.height);
+    }
+    ancf_free(cfg);
+done:
+    ancf_free(d.q);
+    ancf_free(d.t);
+    ancf_model_free(m);
+    return rc;
+}
+
 int cmd_render(app_ctx *ctx, int argc, char **argv)
 {
     render_opts o;
@@ -352,7 +658,8 @@ int cmd_render(app_ctx *ctx, int argc, char **argv)
     j.a = &a;
     j.o = &o;
     j.def = &def;
-    if (render_cli_is_file(o.out)) {
+    j.out_is_file = render_cli_is_file(o.out);
+    if (j.out_is_file) {
         snprintf(j.prefix, sizeof j.prefix, "%.*s", (int)(strlen(o.out) - 4), o.out);
     } else {
         char name[ANCF_NAME_MAX];
@@ -365,10 +672,31 @@ int cmd_render(app_ctx *ctx, int argc, char **argv)
             snprintf(j.prefix + pl, sizeof j.prefix - pl, "%s", rd_field_name(o.field));
         }
     }
-    switch (def.study.type) {
-    case ANCF_STUDY_STATIC: rc = render_static(&j); break;
+    const ancf_study_type ty = def.study.type;
+    if (o.mode && ty != ANCF_STUDY_EIGEN) {
+        fprintf(ctx->err, "render: --mode is for eigen studies\n");
+        rc = APP_BAD_INPUT;
+    } else if (o.time >= 0 && ty != ANCF_STUDY_DYNAMIC) {
+        fprintf(ctx->err, "render: --time is for dynamic studies\n");
+        rc = APP_BAD_INPUT;
+    } else if ((o.frames || o.overlay) && (ty == ANCF_STUDY_PATH || ty == ANCF_STUDY_EIGEN)) {
+        fprintf(ctx->err, "render: --frames and --overlay are for static and dynamic (--frames) studies\n");
+        rc = APP_BAD_INPUT;
+    } else if (o.overlay && ty == ANCF_STUDY_DYNAMIC) {
+        fprintf(ctx->err, "render: --overlay is for static studies (use --frames or --time)\n");
+        rc = APP_BAD_INPUT;
+    }
+    if (rc != APP_OK) {
+        ancf_free(rest);
+        return rc;
+    }
+    switch (ty) {
+    case ANCF_STUDY_STATIC: j.study = "static"; rc = render_static(&j); break;
+    case ANCF_STUDY_PATH: j.study = "path"; rc = render_path(&j); break;
+    case ANCF_STUDY_EIGEN: j.study = "eigen"; rc = render_eigen(&j); break;
+    case ANCF_STUDY_DYNAMIC: j.study = "dynamic"; rc = render_dynamic(&j); break;
     default:
-        fprintf(ctx->err, "render: drawing this study type is not supported yet (static studies are)\n");
+        fprintf(ctx->err, "render: unknown study type\n");
         rc = APP_BAD_INPUT;
         break;
     }

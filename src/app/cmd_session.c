@@ -569,9 +569,7 @@ int cmd_solve(app_ctx *ctx, int argc, char **argv)
     app_session *s = session_get(ctx, "solve");
     if (!s || !no_args(ctx, "solve", argc, argv)) return APP_BAD_INPUT;
     if (s->def.study.type == ANCF_STUDY_STATIC) return solve_static(ctx, s);
-    fprintf(ctx->err, "solve: solves static studies; this scene's study is '%s' (its batch report: 'run')\n",
-            study_name(s->def.study.type));
-    return APP_BAD_INPUT;
+    return session_solve_study(ctx, s); /* path, eigen, dynamic: cmd_session_studies.c */
 }
 
 int cmd_step(app_ctx *ctx, int argc, char **argv)

@@ -4,8 +4,10 @@
 #include "app.h"
 
 static const app_command k_commands[] = {
-    {"run", "run [SCENE] [--set PATH=VALUE]... [--json] [--samples K]",
-     "solve the scene's study (default: the embedded cantilever) and print the result", cmd_run},
+    {"run", "run [SCENE] [--set PATH=VALUE]... [--json] [--samples K]  (REPL, dynamic scene: run [until T])",
+     "solve the scene's study (default: the embedded cantilever) and print the result; in the REPL on a "
+     "dynamic scene: integrate to t_end or T s (Ctrl-C keeps the last completed step)",
+     cmd_run_session},
     {"reference", "reference [SCENE] [--set PATH=VALUE]... [--json] [--samples K]",
      "the built-in reference solution of the scene (extensible elastica for a cantilever with a tip force)",
      cmd_reference},
@@ -29,8 +31,16 @@ static const app_command k_commands[] = {
     {"set", "set KEY VALUE", "set any scene key (e.g. beam.elements 64), validated like the scene file", cmd_set},
     {"unset", "unset KEY", "drop the settings of a key (and of the keys below it)", cmd_unset},
     {"reset", "reset", "back to the reference state (load factor 0)", cmd_reset},
-    {"solve", "solve", "solve the scene's study from the reference (Ctrl-C keeps the last converged state)",
+    {"solve", "solve", "solve the scene's study from the reference (Ctrl-C keeps the last converged state); path, "
+     "eigen and dynamic studies only report: print/probe/export keep the static state (solve/step)",
      cmd_solve},
+    {"eigen", "eigen [K] [reference|static]",
+     "K vibration modes (Hz, rigid-body modes, multiplicities) about the reference or the static solution "
+     "(default: static when the state is the solved static state)",
+     cmd_eigen},
+    {"path", "path",
+     "the scene's path study, or an arc-length path of a static scene: critical points and the traced path",
+     cmd_path},
     {"step", "step [N]", "advance the static load stepping by N load steps (default 1), showing each", cmd_step},
     {"print", "print [state|energy|fields [K]|POINT...]",
      "the state: load factor, energies, end point; K equally spaced samples; or points as probe does", cmd_print},

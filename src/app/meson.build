@@ -7,7 +7,7 @@ default_scene_c = custom_target('default_scene',
 
 # The REPL (repl.c, session.h): libedit's readline-compatible API for line editing (libedit-dev).
 libedit_dep = dependency('libedit')
-repl_src = files('repl.c', 'session.c', 'cmd_session.c', 'progress.c')
+repl_src = files('repl.c', 'session.c', 'cmd_session.c', 'cmd_session_studies.c', 'progress.c')
 
 ancf_exe = executable('ancf', repl_src,
   'main.c', 'commands.c', 'scene_args.c', 'describe.c', 'json_writer.c',

@@ -7,6 +7,7 @@
 #include "app.h"
 #include "fem/model.h"
 #include "reference/elastica.h"
+#include "solve/dynamics.h"
 #include "solve/statics.h"
 
 typedef struct {
@@ -33,6 +34,21 @@ typedef int (*app_step_fn)(void *user, int k, double lambda, const double *q);
 int app_static_steps(app_ctx *ctx, const char *cmd, app_solved *s, int steps, app_step_fn fn, void *user);
 
 void app_solved_free(app_solved *s);
+
+/* Path study of s's scene (path following from the reference as in `run`), then the states of
+   its equilibria at the reported loads (study.report_loads): each found by re-tracing the
+   path to the point before it and solving Newton at its load there (then from the point
+   after it), accepted when its controlled displacement matches the reported one. Writes up
+   to max states into q (max x ndof) and their load factors into lambda; *n gets the number.
+   Returns APP_OK, APP_BAD_INPUT (bad path options) or APP_FAILED (reported on ctx->err). */
+int app_path_equilibria(app_ctx *ctx, const char *cmd, app_solved *s, int max, double *q, double *lambda, int *n);
+
+/* Dynamic study of model m (options from its scene; t_end > 0 replaces study.t_end), calling
+   fn(user, state) at t = 0 and every output time (and at the final state when the run stops
+   early). Ctrl-C stops it. Returns APP_OK when it reached t_end, APP_BAD_INPUT for bad
+   options, APP_FAILED otherwise (reported on ctx->err). */
+typedef void (*app_dyn_fn)(void *user, const ancf_dyn_state *s);
+int app_run_dynamic(app_ctx *ctx, const char *cmd, const ancf_model *m, double t_end, app_dyn_fn fn, void *user);
 
 /* The extensible-elastica problem of a cantilever scene (straight beam clamped at its start,
    one force at its end, any direction), with the beam's start point and unit axis t mapping

@@ -120,6 +120,11 @@ void session_state_changed(app_session *s, const char *label);
    so that the next `step` starts over from the state it leaves). */
 void session_stop_stepping(app_session *s);
 
+/* `solve` of a path, eigen or dynamic scene (cmd_session_studies.c): runs the scene's study on
+   the session's scene and reports it; the session's state is not changed. APP_BAD_INPUT for a
+   static scene (solve does that itself). */
+int session_solve_study(app_ctx *ctx, app_session *s);
+
 /* The session of ctx for the REPL command cmd, or NULL after telling (on ctx->err) that cmd
    works in the REPL only. */
 app_session *session_get(app_ctx *ctx, const char *cmd);

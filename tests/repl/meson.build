@@ -13,7 +13,7 @@ test('static_stepper', executable('test_static_stepper', 'test_static_stepper.c'
 
 if is_variable('ancf_exe')
   sh = find_program('sh')
-  transcripts = ['help', 'solve', 'step', 'set', 'reference', 'export', 'save', 'quit', 'errors']
+  transcripts = ['help', 'solve', 'step', 'set', 'reference', 'export', 'save', 'quit', 'errors', 'eigen', 'path', 'dynamic']
   foreach t : transcripts
     test('transcript-' + t, sh,
       args: [files('run_transcript.sh'), ancf_exe, compare_transcript, meson.project_source_root(),
@@ -55,6 +55,16 @@ if is_variable('ancf_exe')
     ['save_no_file', 'save'],
     ['load_missing', 'load missing.json'],
     ['solve_argument', 'solve now'],
+    ['eigen_zero', 'eigen 0'],
+    ['eigen_fraction', 'eigen 2.5'],
+    ['eigen_word', 'eigen many'],
+    ['eigen_two_counts', 'eigen 3 4'],
+    ['path_argument', 'path now'],
+    ['path_dynamic', 'set study {"type": "dynamic", "dt": 0.001, "t_end": 0.003}; path'],
+    ['run_until_static', 'run until 1'],
+    ['run_until_no_time', 'set study {"type": "dynamic", "dt": 0.001, "t_end": 0.003}; run until'],
+    ['run_until_negative', 'set study {"type": "dynamic", "dt": 0.001, "t_end": 0.003}; run until -1'],
+    ['run_until_word', 'set study {"type": "dynamic", "dt": 0.001, "t_end": 0.003}; run until soon'],
   ]
   foreach b : bad_commands
     test('bad-' + b[0], sh,

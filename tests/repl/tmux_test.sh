@@ -1,8 +1,8 @@
 #!/bin/sh
 # The REPL on a terminal, driven through tmux (send-keys, capture-pane): banner and prompt, Tab
 # completion of a command and of a scene key, history recall with the up arrow, Ctrl-C at the
-# prompt, Ctrl-C during a long solve returning to the prompt with the state kept, the history
-# file. Exit 77 (skipped) when tmux is missing. usage: tmux_test.sh ANCF
+# prompt, Ctrl-C during a long solve returning to the prompt with the state kept, Ctrl-C during
+# `run until T`, the history file. Exit 77 (skipped) when tmux is missing. usage: tmux_test.sh ANCF
 set -u
 exe=$1
 case $exe in /*) ;; *) exe=$PWD/$exe ;; esac
@@ -92,6 +92,16 @@ expect "the state is kept" ", interrupted"
 if screen | grep -q "state: static, load factor 0\.[1-9][0-9]*, interrupted"; then ok "kept a converged load factor > 0"; else fail "kept load factor"; fi
 T send-keys -t repl "show settings" Enter
 expect "the settings are kept" "study.linear_solver=dense"
+# a long dynamic run (`run until T` on the scene turned dynamic), Ctrl-C keeps the last step
+T send-keys -t repl "set beam.elements 64" Enter
+T send-keys -t repl "set loads[0].value [0, -1000]" Enter
+T send-keys -t repl 'set study {"type": "dynamic", "dt": 1e-5, "t_end": 1, "output_every": 1}' Enter
+expect "the study is dynamic" 'study = {"type": "dynamic"'
+T send-keys -t repl "run until 1000" Enter
+expect "run shows a progress bar" "steps/s  ETA" 30
+T send-keys -t repl C-c
+expect "Ctrl-C stops the run" "the series ends at the last completed step" 60
+expect_line "back at the prompt after run" "ancf>"
 T send-keys -t repl "quit" Enter
 expect "quit leaves with status 0" "REPL-ENDED status 0"
 if grep -q "show" "$tmp/home/.ancf_history" 2>/dev/null; then ok "history file under HOME"; else fail "no history file"; fi

@@ -17,6 +17,16 @@ test('render_util', executable('test_render_util', 'test_render_util.c', include
 
 cantilever = 'scenes/cantilever-tip-load.json'
 ring = 'tests/snapshot/scenes/ring-pull.json'
+arch = 'scenes/arch-215.json'
+pendulum = 'scenes/flexible-pendulum.json'
+ring_eigen = 'scenes/ring-eigen.json'
+# The shipped pendulum has 128 elements and dt = 5e-5 s; the snapshots use 32 elements and
+# dt = 5e-4 s (well under a second), whose tip at t = 0.528 s lies within 0.4 mm of the
+# 128-element run's (0.13586, -1.37388) m: the same picture (Fig. 17). The energy plot is a
+# short run (t <= 1 s) of 16 elements with dt = 1e-3 s.
+pendulum_coarse = ['--set', 'beam.elements=32', '--set', 'study.dt=5e-4']
+pendulum_short = ['--set', 'beam.elements=16', '--set', 'study.dt=1e-3', '--set', 'study.t_end=1',
+  '--set', 'study.output_every=0.005']
 test('colorbar_limits', executable('test_colorbar', 'test_colorbar.c', include_directories: test_inc,
   dependencies: [render_dep, io_dep, solve_dep]),
   args: [cantilever, ring], workdir: meson.project_source_root(), suite: 'snapshot', env: lsan_env)
@@ -43,6 +53,11 @@ snapshots = [
   ['plot-M', ['plot', cantilever, 'M']],
   ['plot-convergence', ['plot', cantilever, 'convergence']],
   ['plot-load-displacement', ['plot', cantilever, 'load-displacement']],
+  # Fig. 15: the reference and the three equilibria at F = 400 N (study.report_loads)
+  ['arch-400N-equilibria', ['render', arch, '--field', 'M']],
+  ['pendulum-t0.528', ['render', pendulum, '--time', '0.528', '--field', 'M'] + pendulum_coarse],
+  ['plot-energy', ['plot', pendulum, 'energy'] + pendulum_short],
+  ['ring-mode1', ['render', ring_eigen, '--mode', '1', '--field', 'M']],
 ]
 if is_variable('ancf_exe')
   foreach s : snapshots
@@ -75,6 +90,10 @@ if is_variable('ancf_exe')
     ['plot-unknown-kind', 'unknown plot kind \'energi\'', ['plot', cantilever, 'energi', '--out', 'OUT/x.png']],
     ['plot-out-not-png', 'give a name ending in .png', ['plot', cantilever, 'N', '--out', 'OUT']],
     ['plot-no-elastica', 'no elastica reference', ['plot', ring, 'convergence', '--out', 'OUT/x.png']],
+    ['plot-energy-static', 'has no dynamic study', ['plot', cantilever, 'energy', '--out', 'OUT/x.png']],
+    ['render-mode-too-high', 'elastic modes', ['render', ring_eigen, '--mode', '999', '--out', 'OUT']],
+    ['render-mode-static', '--mode is for eigen studies', ['render', cantilever, '--mode', '2', '--out', 'OUT']],
+    ['render-bad-time', 'expected a time >= 0', ['render', pendulum, '--time', '-1', '--out', 'OUT']],
   ]
   foreach b : bad
     test(b[0], sh, args: [files('run_bad.sh'), ancf_exe, b[1]] + b[2],
