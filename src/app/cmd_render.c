@@ -354,6 +354,66 @@ done:
     return rc;
 }
 
+#define MODE_FRAMES 24 /* frames per period of an eigenmode animation */
+
+/* Eigenmode animation: MODE_FRAMES frames PREFIX_000001.png ... over one period,
+   q = base + amp sin(2 pi k / MODE_FRAMES) phi, with the view and the (symmetric) colour range
+   of the two extreme shapes so every frame is drawn alike. work/q are scratch (neq/ndof). */
+static int animate_mode(render_job *j, const ancf_model *m, const double *base_u, const double *phi, double amp,
+                        double load_factor, double *work, double *q, const char *title, const char *sub)
+{
+    app_ctx *ctx = j->ctx;
+    const render_opts *o = j->o;
+    double *ext = ancf_calloc(2 * (size_t)m->ndof, sizeof *ext);
+    if (!ext) {
+        fprintf(ctx->err, "render: out of memory\n");
+        return APP_FAILED;
+    }
+    ancf_modal_shape(m, base_u, phi, amp, work, ext);
+    ancf_modal_shape(m, base_u, phi, -amp, work, ext + m->ndof);
+    const rd_config two[2] = {{m, ext, load_factor, NULL}, {m, ext + m->ndof, load_factor, NULL}};
+    rd_beam_view v;
+    rd_beam_view_defaults(&v);
+    v.configs = two;
+    v.n_configs = 2;
+    v.field = o->field;
+    double box[4], common[2];
+    const double *range = o->have_range ? o->range : NULL;
+    rd_beam_bounds(&v, box);
+    if (!range && o->field != RD_FIELD_NONE) {
+        rd_beam_field_range(&v, &common[0], &common[1]);
+        if (common[1] > common[0]) {
+            const double big = fmax(fabs(common[0]), fabs(common[1]));
+            if (rd_field_is_signed(common[0], common[1])) common[0] = -(common[1] = big);
+            range = common;
+        }
+    }
+    int rc = APP_OK;
+    char path[4200], ftitle[300];
+    app_progress bar;
+    app_progress_begin(&bar, ctx->err, "frames");
+    for (int k = 0; k < MODE_FRAMES && rc == APP_OK; k++) {
+        if (app_interrupted()) {
+            fprintf(ctx->err, "render: interrupted after %d of %d frames\n", k, MODE_FRAMES);
+            rc = APP_FAILED;
+            break;
+        }
+        const double phase = 2.0 * 3.14159265358979323846 * k / MODE_FRAMES;
+        ancf_modal_shape(m, base_u, phi, amp * sin(phase), work, q);
+        const rd_config cfg = {m, q, load_factor, NULL};
+        snprintf(ftitle, sizeof ftitle, "%s, phase %d/%d", title, k, MODE_FRAMES);
+        snprintf(path, sizeof path, "%s_%06d.png", j->prefix, k + 1);
+        rc = draw_and_write(j, &cfg, 1, range, box, path, ftitle, sub, NULL);
+        app_progress_update(&bar, (double)(k + 1) / MODE_FRAMES, k + 1, NULL);
+    }
+    app_progress_end(&bar);
+    if (rc == APP_OK)
+        fprintf(ctx->out, "wrote %d frames %s_%06d.png .. %s_%06d.png (%dx%d)\n", MODE_FRAMES, j->prefix, 1, j->prefix,
+                MODE_FRAMES, o->cli.width, o->cli.height);
+    ancf_free(ext);
+    return rc;
+}
+
 /* Eigen scene: the elastic mode o->mode (1 by default), amplitude-scaled (study.amplitude x
    the beam length), over the ghosted reference (or the static state it vibrates about). */
 static int render_eigen(render_job *j)
@@ -411,6 +471,10 @@ static int render_eigen(render_job *j)
              e->about_static ? "static state" : "reference", amp, o->field != RD_FIELD_NONE ? "; " : "",
              o->field != RD_FIELD_NONE ? rd_field_title(o->field) : "");
     const rd_config cfg = {m, q, e->about_static ? 1.0 : 0.0, NULL};
+    if (o->frames) {
+        rc = animate_mode(j, m, e->about_static ? s.u : NULL, phi, amp, cfg.load_factor, work, q, title, sub);
+        goto done;
+    }
     if (j->out_is_file) snprintf(path, sizeof path, "%s.png", j->prefix);
     else snprintf(path, sizeof path, "%s_mode%d.png", j->prefix, want);
     rc = draw_and_write(j, &cfg, 1, o->have_range ? o->range : NULL, NULL, path, title, sub, NULL);
@@ -679,8 +743,8 @@ int cmd_render(app_ctx *ctx, int argc, char **argv)
     } else if (o.time >= 0 && ty != ANCF_STUDY_DYNAMIC) {
         fprintf(ctx->err, "render: --time is for dynamic studies\n");
         rc = APP_BAD_INPUT;
-    } else if ((o.frames || o.overlay) && (ty == ANCF_STUDY_PATH || ty == ANCF_STUDY_EIGEN)) {
-        fprintf(ctx->err, "render: --frames and --overlay are for static and dynamic (--frames) studies\n");
+    } else if ((o.frames && ty == ANCF_STUDY_PATH) || (o.overlay && ty == ANCF_STUDY_EIGEN)) {
+        fprintf(ctx->err, "render: --frames is for static, dynamic and eigen studies, --overlay for static ones\n");
         rc = APP_BAD_INPUT;
     } else if (o.overlay && ty == ANCF_STUDY_DYNAMIC) {
         fprintf(ctx->err, "render: --overlay is for static studies (use --frames or --time)\n");

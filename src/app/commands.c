@@ -14,7 +14,7 @@ static const app_command k_commands[] = {
     {"bench", "bench [--elements LIST] [--solvers LIST] [--steps LIST] [--repeat N]",
      "time the static solve of the cantilever per element count and linear solver", cmd_bench},
     {"render", "render [SCENE] --out DIR|FILE.png [--field N|M|strain|curvature|none] [--frames | --overlay K] "
-               "[--steps K] [--size WxH] [--range MIN:MAX] [--backend auto|osmesa|egl] [--png-level 0-9] "
+               "[--steps K] [--mode K] [--time T] [--size WxH] [--range MIN:MAX] [--backend auto|osmesa|egl] [--png-level 0-9] "
                "[--set PATH=VALUE]...",
      "solve the scene and draw it to PNG, coloured by a field (in the REPL: the current state); "
      "--frames: one image per load step", cmd_render},

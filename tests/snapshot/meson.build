@@ -68,6 +68,9 @@ if is_variable('ancf_exe')
       args: [files('run_backends.sh'), snapshot_tool, ancf_exe, actual_dir, s[0]] + s[1],
       workdir: meson.project_source_root(), suite: 'snapshot', env: lsan_env, timeout: 120)
   endforeach
+  test('ring-mode-frames', sh,
+    args: [files('run_mode_frames.sh'), snapshot_tool, ancf_exe, actual_dir / 'ring-mode-frames', ring_eigen],
+    workdir: meson.project_source_root(), suite: 'snapshot', env: lsan_env, timeout: 120)
 
   # [name, expected text on stderr, arguments; OUT is replaced by an empty directory that
   # must stay empty]
