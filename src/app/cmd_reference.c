@@ -8,35 +8,7 @@
 #include "json_writer.h"
 #include "reference/elastica.h"
 #include "scene_args.h"
-
-/* Recognises the cantilever-with-tip-force scene; returns 0 with a reason otherwise.
-   The frame (t, n) of the beam axis maps local elastica results to global ones. */
-static int cantilever_problem(const ancf_scene_def *d, ancf_elastica_problem *p, double t[2], const char **why)
-{
-    if (d->geometry.type != ANCF_GEOM_LINE) {
-        *why = "the elastica reference needs a straight (line) beam";
-        return 0;
-    }
-    if (d->n_supports != 1 || d->supports[0].type != ANCF_SUPPORT_CLAMPED || d->supports[0].at.kind != ANCF_AT_START) {
-        *why = "the elastica reference needs exactly one support: clamped at the start";
-        return 0;
-    }
-    if (d->n_loads != 1 || d->loads[0].type != ANCF_LOAD_FORCE || d->loads[0].at.kind != ANCF_AT_END) {
-        *why = "the elastica reference needs exactly one load: a force at the end";
-        return 0;
-    }
-    const double dx = d->geometry.end[0] - d->geometry.start[0], dy = d->geometry.end[1] - d->geometry.start[1];
-    const double L = hypot(dx, dy);
-    t[0] = dx / L;
-    t[1] = dy / L;
-    const double *F = d->loads[0].value;
-    p->length = L;
-    p->EA = d->section.EA;
-    p->EI = d->section.EI;
-    p->force[0] = F[0] * t[0] + F[1] * t[1];
-    p->force[1] = -F[0] * t[1] + F[1] * t[0];
-    return 1;
-}
+#include "scene_solve.h"
 
 /* local (along t, along n) -> global */
 static void to_global(const double t[2], const double v[2], double out[2])
@@ -54,7 +26,8 @@ int cmd_reference(app_ctx *ctx, int argc, char **argv)
     ancf_elastica_problem p;
     double t[2];
     const char *why = NULL;
-    if (!cantilever_problem(&def, &p, t, &why)) {
+    double start[2];
+    if (!app_elastica_problem(&def, &p, start, t, &why)) {
         fprintf(ctx->err, "reference: no built-in reference for scene '%s': %s\n", def.name, why);
         return APP_BAD_INPUT;
     }
@@ -75,8 +48,8 @@ int cmd_reference(app_ctx *ctx, int argc, char **argv)
     }
     double pos[2], disp[2];
     to_global(t, sol.tip_position, pos);
-    pos[0] += def.geometry.start[0];
-    pos[1] += def.geometry.start[1];
+    pos[0] += start[0];
+    pos[1] += start[1];
     to_global(t, sol.tip_displacement, disp);
     if (a.json) {
         json_writer w;
@@ -99,7 +72,7 @@ int cmd_reference(app_ctx *ctx, int argc, char **argv)
                 for (int i = 0; i < a.samples; i++) {
                     double gp[2];
                     to_global(t, pts[i].position, gp);
-                    const double v[7] = {pts[i].x, gp[0] + def.geometry.start[0], gp[1] + def.geometry.start[1],
+                    const double v[7] = {pts[i].x, gp[0] + start[0], gp[1] + start[1],
                                          pts[i].N, pts[i].M, pts[i].eps, pts[i].K};
                     jw_number(&w, NULL, v[c]);
                 }

@@ -8,6 +8,7 @@
 #include "core/alloc.h"
 #include "describe.h"
 #include "fem/sampling.h"
+#include "json_sample.h"
 #include "json_writer.h"
 #include "scene_args.h"
 #include "solve/path.h"
@@ -15,34 +16,6 @@
 
 static const char *const kind_names[] = {"limit", "bifurcation"};
 static const char *const component_names[] = {"x", "y"};
-
-static void json_point(json_writer *w, const char *key, const ancf_sample *s)
-{
-    jw_object(w, key);
-    jw_number(w, "s", s->s);
-    jw_vec2(w, "position", s->x, s->y);
-    jw_vec2(w, "displacement", s->ux, s->uy);
-    jw_number(w, "rotation", s->rotation);
-    jw_number(w, "N", s->N);
-    jw_number(w, "M", s->M);
-    jw_end(w, '}');
-}
-
-static void json_fields(json_writer *w, const ancf_sample *f, int k)
-{
-    static const char *const names[] = {"s", "x", "y", "N", "M", "strain", "curvature"};
-    jw_object(w, "fields");
-    for (int c = 0; c < 7; c++) {
-        jw_array(w, names[c]);
-        for (int i = 0; i < k; i++) {
-            const ancf_sample *s = &f[i];
-            const double v[7] = {s->s, s->x, s->y, s->N, s->M, s->strain, s->curvature};
-            jw_number(w, NULL, v[c]);
-        }
-        jw_end(w, ']');
-    }
-    jw_end(w, '}');
-}
 
 static void print_json(app_ctx *ctx, const ancf_model *m, const ancf_newton *nw, const ancf_path_options *o,
                        const ancf_path_result *r, double ref, const ancf_sample *ctl, const ancf_sample *end,
@@ -125,9 +98,9 @@ static void print_json(app_ctx *ctx, const ancf_model *m, const ancf_newton *nw,
         jw_end(&w, '}');
     }
     jw_end(&w, ']');
-    json_point(&w, "control", ctl);
-    json_point(&w, "end", end);
-    if (k > 0) json_fields(&w, fields, k);
+    json_sample_point(&w, "control", ctl);
+    json_sample_point(&w, "end", end);
+    if (k > 0) json_sample_fields(&w, fields, k);
     jw_end(&w, '}');
 }
 

@@ -6,38 +6,11 @@
 #include "core/alloc.h"
 #include "describe.h"
 #include "fem/sampling.h"
+#include "json_sample.h"
 #include "json_writer.h"
 #include "scene_args.h"
 #include "study.h"
 #include "solve/statics.h"
-
-static void json_point(json_writer *w, const char *key, const ancf_sample *s)
-{
-    jw_object(w, key);
-    jw_number(w, "s", s->s);
-    jw_vec2(w, "position", s->x, s->y);
-    jw_vec2(w, "displacement", s->ux, s->uy);
-    jw_number(w, "rotation", s->rotation);
-    jw_number(w, "N", s->N);
-    jw_number(w, "M", s->M);
-    jw_end(w, '}');
-}
-
-static void json_fields(json_writer *w, const ancf_sample *f, int k)
-{
-    static const char *const names[] = {"s", "x", "y", "N", "M", "strain", "curvature"};
-    jw_object(w, "fields");
-    for (int c = 0; c < 7; c++) {
-        jw_array(w, names[c]);
-        for (int i = 0; i < k; i++) {
-            const ancf_sample *s = &f[i];
-            const double v[7] = {s->s, s->x, s->y, s->N, s->M, s->strain, s->curvature};
-            jw_number(w, NULL, v[c]);
-        }
-        jw_end(w, ']');
-    }
-    jw_end(w, '}');
-}
 
 static void print_text(app_ctx *ctx, const ancf_model *m, const ancf_static_result *r, const ancf_sample *start,
                        const ancf_sample *end, const ancf_sample *fields, int k)
@@ -122,9 +95,9 @@ int study_run_static(app_ctx *ctx, const scene_args *a, ancf_model *m)
         jw_number(&w, "residual", res.residual);
         jw_number(&w, "residual_floor", res.residual_floor);
         jw_number(&w, "strain_energy", res.energy);
-        json_point(&w, "start", &start);
-        json_point(&w, "end", &end);
-        if (a->samples) json_fields(&w, fields, a->samples);
+        json_sample_point(&w, "start", &start);
+        json_sample_point(&w, "end", &end);
+        if (a->samples) json_sample_fields(&w, fields, a->samples);
         jw_end(&w, '}');
     } else {
         print_text(ctx, m, &res, &start, &end, fields, a->samples);
