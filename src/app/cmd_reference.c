@@ -1,6 +1,5 @@
 /* `ancf reference SCENE`: the built-in reference solution of a scene (extensible elastica of a
    straight cantilever, clamped at its start, with one dead force at its end, any direction). */
-#include <math.h>
 #include <string.h>
 
 #include "app.h"
