@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "app.h"
+#include "atomic_file.h"
 #include "core/alloc.h"
 #include "describe.h"
 #include "fem/sampling.h"
@@ -188,54 +189,6 @@ static void print_static_result(app_ctx *ctx, const app_session *s, const ancf_s
     print_end_line(o, s);
 }
 
-/* ---- atomic file output: a temporary file in the same directory, then rename ---- */
-
-typedef int (*file_writer)(FILE *f, const void *user);
-
-static int write_atomic(const char *path, file_writer writer, const void *user, char *err, size_t errlen)
-{
-    char tmp[4200];
-    const char *slash = strrchr(path, '/');
-    const int dirlen = slash ? (int)(slash - path + 1) : 0;
-    if (!path[0] || (slash && !slash[1])) {
-        snprintf(err, errlen, "'%s' is not a file name", path);
-        return 0;
-    }
-    if (snprintf(tmp, sizeof tmp, "%.*s.%s.tmp-XXXXXX", dirlen, path, slash ? slash + 1 : path) >= (int)sizeof tmp) {
-        snprintf(err, errlen, "%s: file name too long", path);
-        return 0;
-    }
-    const int fd = mkstemp(tmp);
-    if (fd < 0) {
-        snprintf(err, errlen, "cannot write %s: %s", path, strerror(errno));
-        return 0;
-    }
-    const mode_t mask = umask(0);
-    umask(mask);
-    (void)fchmod(fd, 0666 & ~mask);
-    FILE *f = fdopen(fd, "w");
-    if (!f) {
-        snprintf(err, errlen, "cannot write %s: %s", path, strerror(errno));
-        close(fd);
-        unlink(tmp);
-        return 0;
-    }
-    int ok = writer(f, user) && fflush(f) == 0 && fsync(fileno(f)) == 0;
-    int e = errno;
-    if (fclose(f) != 0 && ok) {
-        ok = 0;
-        e = errno;
-    }
-    if (ok && rename(tmp, path) != 0) {
-        ok = 0;
-        e = errno;
-    }
-    if (!ok) {
-        snprintf(err, errlen, "cannot write %s: %s", path, strerror(e ? e : EIO));
-        unlink(tmp);
-    }
-    return ok;
-}
 
 typedef struct {
     const app_session *s;
@@ -789,7 +742,7 @@ int cmd_export(app_ctx *ctx, int argc, char **argv)
     fields_out d = {s, p, k};
     char err[ERRLEN];
     const int vtk = argv[0][0] == 'v';
-    const int ok = write_atomic(argv[1], vtk ? write_vtk : write_csv, &d, err, sizeof err);
+    const int ok = app_write_atomic(argv[1], vtk ? write_vtk : write_csv, &d, err, sizeof err);
     ancf_free(p);
     if (!ok) {
         fprintf(ctx->err, "export: %s\n", err);
@@ -814,7 +767,7 @@ int cmd_save(app_ctx *ctx, int argc, char **argv)
         fprintf(ctx->err, "save: %s\n", err);
         return APP_FAILED;
     }
-    const int ok = write_atomic(argv[0], write_text, json, err, sizeof err);
+    const int ok = app_write_atomic(argv[0], write_text, json, err, sizeof err);
     ancf_free(json);
     if (!ok) {
         fprintf(ctx->err, "save: %s\n", err);

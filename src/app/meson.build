@@ -10,7 +10,7 @@ libedit_dep = dependency('libedit')
 repl_src = files('repl.c', 'session.c', 'cmd_session.c', 'cmd_session_studies.c', 'progress.c')
 
 ancf_exe = executable('ancf', repl_src,
-  'main.c', 'commands.c', 'scene_args.c', 'describe.c', 'json_writer.c', 'json_sample.c',
+  'main.c', 'commands.c', 'scene_args.c', 'describe.c', 'json_writer.c', 'json_sample.c', 'atomic_file.c',
   'cmd_run.c', 'study_static.c', 'study_path.c', 'study_dynamic.c', 'study_eigen.c', 'cmd_bench.c', 'cmd_reference.c',
   'scene_solve.c', 'render_cli.c', 'cmd_render.c', 'cmd_plot.c', default_scene_c,
   c_args: ['-DANCF_VERSION="' + meson.project_version() + '"'],

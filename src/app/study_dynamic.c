@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "app.h"
+#include "atomic_file.h"
 #include "core/alloc.h"
 #include "describe.h"
 #include "fem/sampling.h"
@@ -84,13 +85,9 @@ static const char *point_name(const ancf_at_def *at, char *buf, size_t n)
     }
 }
 
-static int write_csv(const series *S, const char *file, app_ctx *ctx)
+static int csv_rows(FILE *f, const void *user)
 {
-    FILE *f = fopen(file, "w");
-    if (!f) {
-        fprintf(ctx->err, "run: cannot write the CSV file '%s'\n", file);
-        return 0;
-    }
+    const series *S = user;
     static const char *const pn[PT_VALUES] = {"x", "y", "ux", "uy", "N", "M"};
     fprintf(f, "t,kinetic,strain,gravity,work,total,drift");
     for (int p = 0; p < S->n_points; p++) {
@@ -107,9 +104,15 @@ static int write_csv(const series *S, const char *file, app_ctx *ctx)
                 fprintf(f, ",%.17g", S->pt[(size_t)PT_VALUES * ((size_t)k * S->n_points + p) + c]);
         fprintf(f, "\n");
     }
-    const int ok = ferror(f) == 0;
-    if (fclose(f) != 0 || !ok) {
-        fprintf(ctx->err, "run: error writing the CSV file '%s'\n", file);
+    return ferror(f) == 0;
+}
+
+/* The series as CSV, written atomically (a failed write leaves any previous file intact). */
+static int write_csv(const series *S, const char *file, app_ctx *ctx)
+{
+    char err[4400];
+    if (!app_write_atomic(file, csv_rows, S, err, sizeof err)) {
+        fprintf(ctx->err, "run: %s\n", err);
         return 0;
     }
     return 1;
