@@ -159,6 +159,25 @@ typedef struct {
 } render_job;
 
 /* Draws configurations and writes them to path with the scene's metadata. */
+/* The colour range shared by n configurations: --range if given, else their common field
+   range, symmetric about zero for a signed field; NULL (automatic) for field none or a flat
+   field. common receives the computed range. */
+static const double *shared_range(const render_opts *o, const rd_config *cfg, int n, double common[2])
+{
+    if (o->have_range) return o->range;
+    if (o->field == RD_FIELD_NONE) return NULL;
+    rd_beam_view v;
+    rd_beam_view_defaults(&v);
+    v.configs = cfg;
+    v.n_configs = n;
+    v.field = o->field;
+    rd_beam_field_range(&v, &common[0], &common[1]);
+    if (!(common[1] > common[0])) return NULL;
+    const double big = fmax(fabs(common[0]), fabs(common[1]));
+    if (rd_field_is_signed(common[0], common[1])) common[0] = -(common[1] = big);
+    return common;
+}
+
 static int draw_and_write(render_job *j, const rd_config *cfg, int n, const double *range, const double *box,
                           const char *path, const char *title, const char *subtitle, rd_beam_info *info)
 {
@@ -293,19 +312,7 @@ static int render_static(render_job *j)
     }
     /* One colour bar for the whole sequence. */
     double common[2] = {0, 0};
-    if (!range && o->field != RD_FIELD_NONE) {
-        rd_beam_view v;
-        rd_beam_view_defaults(&v);
-        v.configs = cfg;
-        v.n_configs = st.n;
-        v.field = o->field;
-        rd_beam_field_range(&v, &common[0], &common[1]);
-        if (common[1] > common[0]) {
-            const double big = fmax(fabs(common[0]), fabs(common[1]));
-            if (rd_field_is_signed(common[0], common[1])) common[0] = -(common[1] = big);
-            range = common;
-        }
-    }
+    range = shared_range(o, cfg, st.n, common);
     char path[4200];
     if (o->overlay) {
         for (int i = 0; i < st.n; i++) cfg[i].label = labels[i];
@@ -378,16 +385,8 @@ static int animate_mode(render_job *j, const ancf_model *m, const double *base_u
     v.n_configs = 2;
     v.field = o->field;
     double box[4], common[2];
-    const double *range = o->have_range ? o->range : NULL;
     rd_beam_bounds(&v, box);
-    if (!range && o->field != RD_FIELD_NONE) {
-        rd_beam_field_range(&v, &common[0], &common[1]);
-        if (common[1] > common[0]) {
-            const double big = fmax(fabs(common[0]), fabs(common[1]));
-            if (rd_field_is_signed(common[0], common[1])) common[0] = -(common[1] = big);
-            range = common;
-        }
-    }
+    const double *range = shared_range(o, two, 2, common);
     int rc = APP_OK;
     char path[4200], ftitle[300];
     app_progress bar;
@@ -523,20 +522,7 @@ static int render_path(render_job *j)
     rc = render_cli_renderer(ctx, "render", &o->cli, &j->r);
     if (rc != APP_OK) goto done;
     double common[2];
-    const double *range = o->have_range ? o->range : NULL;
-    if (!range && o->field != RD_FIELD_NONE) {
-        rd_beam_view v;
-        rd_beam_view_defaults(&v);
-        v.configs = cfg;
-        v.n_configs = n;
-        v.field = o->field;
-        rd_beam_field_range(&v, &common[0], &common[1]);
-        if (common[1] > common[0]) {
-            const double big = fmax(fabs(common[0]), fabs(common[1]));
-            if (rd_field_is_signed(common[0], common[1])) common[0] = -(common[1] = big);
-            range = common;
-        }
-    }
+    const double *range = shared_range(o, cfg, n, common);
     char title[256], sub[512], fb[64], path[4200];
     snprintf(title, sizeof title, "%s: %d equilibria at %.4g N%s%s", j->def->name, n, lambda[0] * ref,
              o->field != RD_FIELD_NONE ? ", " : "", o->field != RD_FIELD_NONE ? rd_field_title(o->field) : "");
@@ -653,14 +639,7 @@ static int render_dynamic(render_job *j)
         v.field = o->field;
         rd_beam_bounds(&v, box);
         fbox = box;
-        if (!range && o->field != RD_FIELD_NONE) {
-            rd_beam_field_range(&v, &common[0], &common[1]);
-            if (common[1] > common[0]) {
-                const double big = fmax(fabs(common[0]), fabs(common[1]));
-                if (rd_field_is_signed(common[0], common[1])) common[0] = -(common[1] = big);
-                range = common;
-            }
-        }
+        range = shared_range(o, cfg, (int)d.n, common);
     }
     char title[256], sub[512], fb[64], path[4200];
     const ancf_dynamic_def *dd = &j->def->study.dynamic;

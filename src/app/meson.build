@@ -1,9 +1,9 @@
 # app: command table shared by CLI and REPL, output formatting, main.
-embed_file = executable('embed_file', 'embed_file.c', native: true)
+# the embedded default scene, by render's build-time embed tool (text mode: NUL-terminated)
 default_scene_c = custom_target('default_scene',
   input: files('../../scenes/cantilever-tip-load.json'),
   output: 'default_scene.c',
-  command: [embed_file, '@INPUT@', '@OUTPUT@', 'ancf_default_scene_json'])
+  command: [embed_bin, '@INPUT@', '@OUTPUT@', 'ancf_default_scene_json', 'text'])
 
 # The REPL (repl.c, session.h): libedit's readline-compatible API for line editing (libedit-dev).
 libedit_dep = dependency('libedit')
