@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "app.h"
+#include "conv_fit.h"
 #include "core/alloc.h"
 #include "fem/sampling.h"
 #include "render_cli.h"
@@ -228,42 +229,6 @@ static int convergence_runs(plot_job *j, elastica_ref *e, conv_data *d, int repe
     return APP_OK;
 }
 
-/* Least-squares slope of log(err) against log(n) over the longest run of points in the
-   asymptotic range (error below ceil_err: coarser meshes are in the nonlinear, pre-asymptotic
-   regime) where the error keeps falling by at least 1.5x per step and stays above round-off
-   (floor_err); 0 if fewer than 3 points. */
-static int fit_order(const double *n, const double *err, int k, double floor_err, double ceil_err, double *order,
-                     int *i0, int *i1)
-{
-    int best0 = 0, best1 = -1;
-    for (int a = 0; a < k; a++) {
-        if (!(err[a] > floor_err) || !(err[a] < ceil_err)) continue;
-        int b = a;
-        while (b + 1 < k && err[b + 1] > floor_err && err[b] / err[b + 1] >= 1.5) b++;
-        /* The error stopped falling above round-off (a model error, not discretisation): the
-           last point of the run already feels that plateau. */
-        if (b + 1 < k && err[b + 1] > floor_err && isfinite(err[b + 1])) b--;
-        if (b - a > best1 - best0) {
-            best0 = a;
-            best1 = b;
-        }
-    }
-    if (best1 - best0 < 2) return 0;
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    const int m = best1 - best0 + 1;
-    for (int i = best0; i <= best1; i++) {
-        const double x = log(n[i]), y = log(err[i]);
-        sx += x;
-        sy += y;
-        sxx += x * x;
-        sxy += x * y;
-    }
-    *order = -(m * sxy - sx * sy) / (m * sxx - sx * sx);
-    *i0 = best0;
-    *i1 = best1;
-    return 1;
-}
-
 static const rd_marker k_marks[4] = {RD_MARK_CIRCLE, RD_MARK_SQUARE, RD_MARK_TRIANGLE, RD_MARK_DIAMOND};
 
 static int plot_convergence_kind(plot_job *j, int vs_time)
@@ -292,7 +257,8 @@ static int plot_convergence_kind(plot_job *j, int vs_time)
             if (vs_time) continue;
             double p;
             int i0, i1;
-            if (fit_order(d->n, d->err[f], j->n_meshes, floor_err, 1e-2 * e.p.length, &p, &i0, &i1)) {
+            double log_c;
+            if (conv_fit_order(d->n, d->err[f], j->n_meshes, floor_err, 1e-2 * e.p.length, &p, &log_c, &i0, &i1)) {
                 /* the fitted power law through the mean of the fitted points, dotted */
                 double mx = 0, my = 0;
                 for (int i = i0; i <= i1; i++) {

@@ -197,6 +197,16 @@ static void print_text(app_ctx *ctx, const eigen_run *r)
     }
 }
 
+void study_modal_options(const ancf_eigen_def *e, ancf_modal_options *mo)
+{
+    ancf_modal_options_default(mo);
+    mo->modes = e->modes;
+    mo->eig.method = method_of(e->solver);
+    if (e->shift < 0) mo->shift = e->shift;
+    if (e->rigid_tolerance > 0) mo->rigid_rtol = e->rigid_tolerance;
+    if (e->degenerate_tolerance > 0) mo->degenerate_rtol = e->degenerate_tolerance;
+}
+
 int study_run_eigen(app_ctx *ctx, const scene_args *a, ancf_model *m)
 {
     const ancf_study_def *sd = &m->def.study;
@@ -207,12 +217,7 @@ int study_run_eigen(app_ctx *ctx, const scene_args *a, ancf_model *m)
     r.e = e;
     r.about_static = e->about_static;
     ancf_modal_options mo;
-    ancf_modal_options_default(&mo);
-    mo.modes = e->modes;
-    mo.eig.method = method_of(e->solver);
-    if (e->shift < 0) mo.shift = e->shift;
-    if (e->rigid_tolerance > 0) mo.rigid_rtol = e->rigid_tolerance;
-    if (e->degenerate_tolerance > 0) mo.degenerate_rtol = e->degenerate_tolerance;
+    study_modal_options(e, &mo);
     ancf_static_options so;
     ancf_static_options_from_def(sd, &so);
     const ancf_linsolver_ops *ops = ancf_linsolver_find(sd->linear_solver);

@@ -1,6 +1,8 @@
 /* Defaults of the scene definition, as documented in DESIGN.md's scene format. */
 #include "fem/scene_def.h"
 
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 void ancf_scene_def_defaults(ancf_scene_def *d)
@@ -18,4 +20,36 @@ void ancf_scene_def_defaults(ancf_scene_def *d)
     d->study.tolerance = 1e-10;
     d->study.max_iterations = 25;
     strcpy(d->study.linear_solver, "default");
+}
+
+int ancf_quantity_parse(const char *text, ancf_quantity_def *q)
+{
+    memset(q, 0, sizeof *q);
+    if (strcmp(text, "tip") == 0) q->kind = ANCF_Q_TIP;
+    else if (strcmp(text, "tip.x") == 0) q->kind = ANCF_Q_TIP_X;
+    else if (strcmp(text, "tip.y") == 0) q->kind = ANCF_Q_TIP_Y;
+    else if (strcmp(text, "critical-load") == 0) q->kind = ANCF_Q_CRITICAL_LOAD;
+    else if (strncmp(text, "frequency", 9) == 0) {
+        q->kind = ANCF_Q_FREQUENCY;
+        q->mode = 1;
+        if (text[9] == ':') {
+            char *end;
+            const long k = strtol(text + 10, &end, 10);
+            if (end == text + 10 || *end != '\0' || k < 1 || k > 1000) return 0;
+            q->mode = (int)k;
+        } else if (text[9] != '\0') {
+            return 0;
+        }
+    } else {
+        return 0;
+    }
+    return 1;
+}
+
+const char *ancf_quantity_name(const ancf_quantity_def *q, char *buf, size_t n)
+{
+    static const char *const names[] = {"tip", "tip.x", "tip.y", "critical-load", "frequency"};
+    if (q->kind == ANCF_Q_FREQUENCY) snprintf(buf, n, "frequency:%d", q->mode);
+    else snprintf(buf, n, "%s", names[q->kind]);
+    return buf;
 }

@@ -2,6 +2,8 @@
 #ifndef ANCF_SCENE_DEF_H
 #define ANCF_SCENE_DEF_H
 
+#include <stddef.h>
+
 #define ANCF_MAX_SUPPORTS 32
 #define ANCF_MAX_LOADS 64
 #define ANCF_MAX_GAUSS 10
@@ -140,6 +142,30 @@ typedef struct {
     ancf_eigen_def eigen;
     ancf_dynamic_def dynamic;
 } ancf_study_def;
+
+/* A quantity of interest of a study (the accuracy key, the convergence, work-precision and
+   stability studies): spelled "tip", "tip.x", "tip.y", "critical-load", "frequency[:K]". */
+typedef enum {
+    ANCF_Q_TIP,           /* end point r(L) (2 components; error = distance), static or dynamic (at t_end) */
+    ANCF_Q_TIP_X,         /* its x component */
+    ANCF_Q_TIP_Y,         /* its y component */
+    ANCF_Q_CRITICAL_LOAD, /* load at the first critical point of a path study (N, or N m for a torque) */
+    ANCF_Q_FREQUENCY      /* frequency of the k-th elastic mode of an eigen study (Hz) */
+} ancf_quantity_kind;
+
+typedef struct {
+    ancf_quantity_kind kind;
+    int mode; /* frequency: 1-based elastic mode (degenerate pairs count once) */
+} ancf_quantity_def;
+
+/* The accepted spellings, for messages and help. */
+#define ANCF_QUANTITY_NAMES "tip, tip.x, tip.y, critical-load, frequency[:K]"
+
+/* Parses "tip", "tip.x", "tip.y", "critical-load", "frequency" (mode 1) or "frequency:K"
+   (1 <= K <= 1000). Returns 1, or 0 for anything else. */
+int ancf_quantity_parse(const char *text, ancf_quantity_def *q);
+/* Writes the canonical name (e.g. "frequency:2") into buf (n >= 16); returns buf. */
+const char *ancf_quantity_name(const ancf_quantity_def *q, char *buf, size_t n);
 
 typedef struct {
     char name[ANCF_NAME_MAX];
