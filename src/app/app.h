@@ -60,6 +60,7 @@ int cmd_path(app_ctx *ctx, int argc, char **argv);
 int cmd_run_session(app_ctx *ctx, int argc, char **argv);
 int cmd_render(app_ctx *ctx, int argc, char **argv); /* cmd_render.c: draw a scene's result */
 int cmd_plot(app_ctx *ctx, int argc, char **argv);   /* cmd_plot.c: line charts of results */
+int cmd_study(app_ctx *ctx, int argc, char **argv);  /* cmd_study.c: convergence, work-precision, stability */
 
 /* The embedded default scene (scenes/cantilever-tip-load.json). */
 extern const char ancf_default_scene_json[];

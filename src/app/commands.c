@@ -21,6 +21,12 @@ static const app_command k_commands[] = {
     {"plot", "plot [SCENE] N|M|convergence|error-time|load-displacement --out FILE.png [--formulations LIST] "
              "[--elements LIST] [--steps K] [--size WxH] [--backend B] [--png-level L] [--set PATH=VALUE]...",
      "line charts: N(x), M(x) per formulation vs the elastica, convergence with fitted order, ...", cmd_plot},
+    {"study", "study convergence|work-precision|stability [SCENE] [--quantity Q] [--elements LIST] [--dt LIST] "
+              "[--formulations LIST] [--integrators LIST] [--solvers LIST] [--targets LIST] [--time T] [--repeat N] "
+              "[--min-time S] [--out PREFIX] [--json] [--set PATH=VALUE]... [--size WxH] [--backend B] [--png-level L]",
+     "sweep the scene over meshes, time steps and methods: error and observed order (convergence), error against "
+     "solve time (work-precision), where each method fails (stability); PREFIX.csv and PREFIX.png",
+     cmd_study},
     /* REPL commands on the session's state (cmd_session.c, session.h) */
     {"load", "load [SCENE.json]", "load a scene file (none: the embedded default scene); clears the settings",
      cmd_load},
