@@ -255,6 +255,22 @@ static void print_json(const conv_job *j)
             else jw_number(&w, "reference_value", c->ref[0]);
         }
         if (c->fitted) jw_number(&w, "order", c->order);
+        if (j->n_targets) {
+            jw_array(&w, "time_to_reach");
+            for (int t = 0; t < j->n_targets; t++) {
+                const int b = cheapest_reaching(j, c, j->targets[t]);
+                jw_object(&w, NULL);
+                jw_number(&w, "error", j->targets[t]);
+                jw_bool(&w, "reached", b >= 0);
+                if (b >= 0) {
+                    jw_number(&w, "time_s", c->m[b].time_s);
+                    if (j->by_dt) jw_number(&w, "dt", j->dt[b]);
+                    else jw_int(&w, "elements", j->elements[b]);
+                }
+                jw_end(&w, '}');
+            }
+            jw_end(&w, ']');
+        }
         jw_array(&w, "runs");
         for (int i = 0; i < j->n_res; i++) {
             const app_measurement *m = &c->m[i];
@@ -349,11 +365,11 @@ static int chart(conv_job *j)
         if (!j->work) {
             if (c->fitted) snprintf(notes_buf[nn], sizeof notes_buf[nn], "  %s: p = %.2f", c->label, c->order);
             else {
-                double lo = INFINITY;
+                double last = NAN; /* the finest mesh's error */
                 for (int i = 0; i < j->n_res; i++)
-                    if (c->err[i] > 0) lo = fmin(lo, c->err[i]);
-                snprintf(notes_buf[nn], sizeof notes_buf[nn], "  %s: no asymptotic range; levels off at %.2g %s", c->label,
-                         lo, unit);
+                    if (c->err[i] > 0) last = c->err[i];
+                snprintf(notes_buf[nn], sizeof notes_buf[nn], "  %s: no asymptotic range; levels off at %.3g %s",
+                         c->label, last, unit);
             }
             notes[nn] = notes_buf[nn];
             nn++;
@@ -382,7 +398,9 @@ static int chart(conv_job *j)
         notes[0] = notes_buf[nn];
         nn++;
         snprintf(title, sizeof title, "%s: %s error against solve time", j->s.base.name, qn);
-        snprintf(sub, sizeof sub, "error against %s; wall time of build + solve, best of >= %d runs; %s",
+        char fixed[64] = "";
+        if (j->by_dt && !j->s.n_elements) snprintf(fixed, sizeof fixed, "%d elements, ", j->s.base.elements);
+        snprintf(sub, sizeof sub, "%serror against %s; wall time of build + solve, best of >= %d runs; %s", fixed,
                  j->ref_name[0] ? j->ref_name : "Richardson extrapolation", j->s.repeat ? j->s.repeat : 3, machine);
     } else {
         snprintf(title, sizeof title, "%s: convergence of %s", j->s.base.name, qn);
