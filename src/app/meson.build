@@ -24,3 +24,12 @@ benchmark('arch-path-256', ancf_exe, args: ['run', 'scenes/arch-215.json', '--se
   workdir: meson.project_source_root(), timeout: 300)
 benchmark('half-circle-256', ancf_exe, args: ['run', 'scenes/half-circle-torque.json', '--set', 'beam.elements=256'],
   workdir: meson.project_source_root(), timeout: 300)
+# Speed against accuracy (issue 9): work-precision of the cantilever per formulation, of the
+# pendulum (16 elements, t = 1.21 s) per integrator.
+benchmark('work-precision-cantilever', ancf_exe, args: ['study', 'work-precision', 'scenes/cantilever-tip-load.json',
+    '--formulations', 'proposed,berzeri-shabana,st-venant-kirchhoff', '--elements', '1,2,4,8,16,32,64,128,256,512'],
+  workdir: meson.project_source_root(), timeout: 900)
+benchmark('work-precision-pendulum', ancf_exe, args: ['study', 'work-precision', 'scenes/flexible-pendulum.json',
+    '--set', 'beam.elements=16', '--time', '1.21', '--integrators', 'trapezoidal,generalized-alpha,explicit',
+    '--dt', '1e-3,5e-4,2.5e-4,1.25e-4,6.25e-5,3.125e-5,1.5625e-5', '--targets', '1e-3,1e-5', '--repeat', '1'],
+  workdir: meson.project_source_root(), timeout: 900)
