@@ -258,6 +258,9 @@ static const struct {
     {"print", {"state", "energy", "fields", "start", "end", "middle", "node", "s", NULL}},
     {"probe", {"start", "end", "middle", "node", "s", NULL}},
     {"export", {"csv", "vtk", NULL}},
+    {"study", {"convergence", "work-precision", "stability", NULL}},
+    {"eigen", {"reference", "static", NULL}},
+    {"plot", {"N", "M", "convergence", "error-time", "load-displacement", "energy", NULL}},
     {"reference", {"--json", "--samples", "--set", NULL}},
 };
 
