@@ -83,23 +83,29 @@ static int edit_distance(const char *a, const char *b)
     return d[la][lb];
 }
 
-int app_dispatch(app_ctx *ctx, int argc, char **argv)
+/* The command nearest to name by edit distance, if within 2 edits; else NULL. */
+static const app_command *nearest_command(const char *name)
 {
-    if (argc < 1) return APP_BAD_INPUT;
     const app_command *best = NULL;
-    int best_d = 99;
+    int best_d = 3;
     for (const app_command *c = k_commands; c->name; c++) {
-        if (strcmp(c->name, argv[0]) == 0) return c->fn(ctx, argc - 1, argv + 1);
-        const int dd = edit_distance(c->name, argv[0]);
+        const int dd = edit_distance(c->name, name);
         if (dd < best_d) {
             best_d = dd;
             best = c;
         }
     }
-    if (best && best_d <= 2)
-        fprintf(ctx->err, "unknown command '%s' (did you mean '%s'?); try 'help'\n", argv[0], best->name);
-    else
-        fprintf(ctx->err, "unknown command '%s'; try 'help'\n", argv[0]);
+    return best;
+}
+
+int app_dispatch(app_ctx *ctx, int argc, char **argv)
+{
+    if (argc < 1) return APP_BAD_INPUT;
+    for (const app_command *c = k_commands; c->name; c++)
+        if (strcmp(c->name, argv[0]) == 0) return c->fn(ctx, argc - 1, argv + 1);
+    const app_command *near = nearest_command(argv[0]);
+    if (near) fprintf(ctx->err, "unknown command '%s' (did you mean '%s'?); try 'help'\n", argv[0], near->name);
+    else fprintf(ctx->err, "unknown command '%s'; try 'help'\n", argv[0]);
     return APP_BAD_INPUT;
 }
 
@@ -111,7 +117,9 @@ int cmd_help(app_ctx *ctx, int argc, char **argv)
                 fprintf(ctx->out, "usage: %s%s\n  %s\n", ctx->session ? "" : "ancf ", c->usage, c->summary);
                 return APP_OK;
             }
-        fprintf(ctx->err, "help: unknown command '%s'\n", argv[0]);
+        const app_command *near = nearest_command(argv[0]);
+        if (near) fprintf(ctx->err, "help: unknown command '%s' (did you mean '%s'?)\n", argv[0], near->name);
+        else fprintf(ctx->err, "help: unknown command '%s'\n", argv[0]);
         return APP_BAD_INPUT;
     }
     fprintf(ctx->out, "commands:\n");
