@@ -126,7 +126,11 @@ int sweep_parse(app_ctx *ctx, const char *cmd, int argc, char **argv, sweep_args
             if (!ok) fprintf(ctx->err, "%s: --repeat %s: expected an integer from 1 to 50\n", cmd, v);
             s->repeat = (int)k;
         } else if ((strcmp(o, "--out") == 0 || strcmp(o, "-o") == 0) && has) {
-            s->out = v;
+            snprintf(s->out_buf, sizeof s->out_buf, "%s", v);
+            const size_t len = strlen(s->out_buf);
+            if (len > 4 && (strcmp(s->out_buf + len - 4, ".png") == 0 || strcmp(s->out_buf + len - 4, ".csv") == 0))
+                s->out_buf[len - 4] = '\0';
+            s->out = s->out_buf;
         } else if (strcmp(o, "--json") == 0) {
             s->json = 1;
             continue;

@@ -36,7 +36,9 @@ typedef struct {
     int repeat;              /* --repeat N: timing: at least N solves (3 for work-precision) */
     double targets[8];       /* --targets LIST: work-precision: error levels to reach */
     int n_targets;           /* 0: not given */
-    const char *out;         /* --out PREFIX: PREFIX.csv and PREFIX.png (NULL: table only) */
+    const char *out;         /* --out PREFIX: PREFIX.csv and PREFIX.png (NULL: table only); a
+                                given .png or .csv ending is dropped from PREFIX */
+    char out_buf[4096];
     int json;                /* --json: one JSON object on stdout instead of the table */
     render_cli cli;
 } sweep_args;

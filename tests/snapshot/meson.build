@@ -58,6 +58,9 @@ snapshots = [
   ['pendulum-t0.528', ['render', pendulum, '--time', '0.528', '--field', 'M'] + pendulum_coarse],
   ['plot-energy', ['plot', pendulum, 'energy'] + pendulum_short],
   ['ring-mode1', ['render', ring_eigen, '--mode', '1', '--field', 'M']],
+  # Figs. 9-10: the half circle's tip error, proposed (order 4) and Berzeri-Shabana (levels off)
+  ['study-convergence-half-circle', ['study', 'convergence', 'scenes/half-circle-torque.json', '--formulations',
+    'proposed,berzeri-shabana', '--elements', '3,6,12,24,48,96,192,384']],
 ]
 if is_variable('ancf_exe')
   foreach s : snapshots
