@@ -6,25 +6,20 @@
 #include <string.h>
 
 #include "fem/sampling.h"
-#include "io/scene_io.h"
+#include "scene_model.h"
 
 int dyn_problem_load(const char *name, const char *const *overrides, int n, dyn_problem *p)
 {
     memset(p, 0, sizeof *p);
-    char path[1024], err[1024];
-    snprintf(path, sizeof path, "%s/%s", SCENES_DIR, name);
-    ancf_scene_def def;
-    if (ancf_scene_load_file(path, overrides, n, &def, err, sizeof err) != ANCF_OK ||
-        ancf_model_build(&def, &p->model, err, sizeof err) != ANCF_OK) {
-        fprintf(stderr, "%s\n", err);
-        return 0;
-    }
-    if (def.study.type != ANCF_STUDY_DYNAMIC) {
+    p->model = test_scene_model(name, NULL, overrides, n);
+    if (!p->model) return 0;
+    const ancf_scene_def *def = &p->model->def;
+    if (def->study.type != ANCF_STUDY_DYNAMIC) {
         fprintf(stderr, "%s: not a dynamic study\n", name);
         return 0;
     }
-    ancf_dynamic_options_from_def(&def.study.dynamic, &p->opt);
-    p->ops = ancf_linsolver_find(def.study.linear_solver);
+    ancf_dynamic_options_from_def(&def->study.dynamic, &p->opt);
+    p->ops = ancf_linsolver_find(def->study.linear_solver);
     return 1;
 }
 

@@ -1,4 +1,7 @@
-verify_util = static_library('verify_util', 'solve_scene.c', 'path_scene.c',
+scene_model_lib = static_library('scene_model', 'scene_model.c',
+  c_args: ['-DSCENES_DIR="' + meson.project_source_root() / 'scenes' + '"'],
+  include_directories: test_inc, dependencies: [io_dep])
+verify_util = static_library('verify_util', 'solve_scene.c', 'path_scene.c', link_with: scene_model_lib,
   c_args: ['-DSCENES_DIR="' + meson.project_source_root() / 'scenes' + '"'],
   include_directories: test_inc, dependencies: [io_dep, solve_dep])
 verify_dep = declare_dependency(link_with: verify_util, include_directories: test_inc,
@@ -9,7 +12,7 @@ foreach t : ['table1', 'table2', 'resultants', 'arch', 'half_circle', 'path_anal
 endforeach
 
 # dynamics (issue 5): Table 5, energy, order of accuracy, explicit stability; pendulum benchmark
-dyn_util = static_library('dyn_util', 'dyn_util.c',
+dyn_util = static_library('dyn_util', 'dyn_util.c', link_with: scene_model_lib,
   c_args: ['-DSCENES_DIR="' + meson.project_source_root() / 'scenes' + '"'],
   include_directories: test_inc, dependencies: [io_dep, solve_dep])
 dyn_dep = declare_dependency(link_with: dyn_util, include_directories: test_inc,
@@ -26,7 +29,7 @@ benchmark('pendulum-dynamics', executable('bench_pendulum', 'bench_pendulum.c', 
 
 # eigen analysis (issue 4): Table 4 ring, Euler-Bernoulli beams, pre-stress, buckling; solver
 # unit tests; ring benchmark dense vs sparse
-eigen_util = static_library('eigen_util', 'eigen_util.c',
+eigen_util = static_library('eigen_util', 'eigen_util.c', link_with: scene_model_lib,
   c_args: ['-DSCENES_DIR="' + meson.project_source_root() / 'scenes' + '"'],
   include_directories: test_inc, dependencies: [io_dep, solve_dep])
 eigen_dep = declare_dependency(link_with: eigen_util, include_directories: test_inc,
@@ -40,3 +43,8 @@ test('eigen_solvers', executable('test_eigen_solvers', 'test_eigen_solvers.c',
   suite: 'unit', timeout: 300)
 benchmark('ring-eigen', executable('bench_eigen', 'bench_eigen.c', dependencies: eigen_dep),
   timeout: 900)
+
+# speed against accuracy (issue 9): the convergence and work-precision studies of the CLI
+python3 = find_program('python3')
+test('studies', python3, args: [files('test_studies.py'), ancf_exe, meson.project_source_root() / 'scenes'],
+  suite: 'verify', timeout: 600)

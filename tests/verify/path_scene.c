@@ -5,26 +5,22 @@
 #include <string.h>
 
 #include "core/alloc.h"
-#include "io/scene_io.h"
+#include "scene_model.h"
 
 int path_scene_run(const char *name, const char *const *overrides, int n, path_scene *out)
 {
     memset(out, 0, sizeof *out);
-    char path[1024], err[1024];
-    snprintf(path, sizeof path, "%s/%s", SCENES_DIR, name);
-    ancf_scene_def def;
-    if (ancf_scene_load_file(path, overrides, n, &def, err, sizeof err) != ANCF_OK ||
-        ancf_model_build(&def, &out->model, err, sizeof err) != ANCF_OK) {
-        fprintf(stderr, "%s\n", err);
-        return 0;
-    }
-    if (def.study.type != ANCF_STUDY_PATH) {
+    out->model = test_scene_model(name, NULL, overrides, n);
+    if (!out->model) return 0;
+    const ancf_scene_def *def = &out->model->def;
+    char err[1024];
+    if (def->study.type != ANCF_STUDY_PATH) {
         fprintf(stderr, "%s: not a path study\n", name);
         return 0;
     }
-    out->ref = ancf_path_reference_load(&def);
-    ancf_path_options_from_def(&def.study, out->ref, &out->opt);
-    if (ancf_newton_init(&out->nw, out->model, ancf_linsolver_find(def.study.linear_solver)) != ANCF_OK ||
+    out->ref = ancf_path_reference_load(def);
+    ancf_path_options_from_def(&def->study, out->ref, &out->opt);
+    if (ancf_newton_init(&out->nw, out->model, ancf_linsolver_find(def->study.linear_solver)) != ANCF_OK ||
         ancf_path_init(&out->ps, &out->nw, &out->opt, err, sizeof err) != ANCF_OK) {
         fprintf(stderr, "%s: path setup failed: %s\n", name, err);
         return 0;

@@ -5,26 +5,21 @@
 #include <string.h>
 
 #include "core/alloc.h"
-#include "io/scene_io.h"
+#include "scene_model.h"
 
 int solve_scene(const char *name, const char *const *overrides, int n, solved_scene *out)
 {
     memset(out, 0, sizeof *out);
-    char path[1024], err[1024];
-    snprintf(path, sizeof path, "%s/%s", SCENES_DIR, name);
-    ancf_scene_def def;
-    if (ancf_scene_load_file(path, overrides, n, &def, err, sizeof err) != ANCF_OK ||
-        ancf_model_build(&def, &out->model, err, sizeof err) != ANCF_OK) {
-        fprintf(stderr, "%s\n", err);
-        return 0;
-    }
-    if (ancf_newton_init(&out->nw, out->model, ancf_linsolver_find(def.study.linear_solver)) != ANCF_OK) {
+    out->model = test_scene_model(name, NULL, overrides, n);
+    if (!out->model) return 0;
+    const ancf_scene_def *def = &out->model->def;
+    if (ancf_newton_init(&out->nw, out->model, ancf_linsolver_find(def->study.linear_solver)) != ANCF_OK) {
         fprintf(stderr, "newton init failed\n");
         return 0;
     }
     out->u = ancf_calloc((size_t)out->model->neq + 1, sizeof *out->u);
     ancf_static_options opt;
-    ancf_static_options_from_def(&def.study, &opt);
+    ancf_static_options_from_def(&def->study, &opt);
     out->status = ancf_static_solve(&out->nw, &opt, out->u, &out->res);
     out->q = out->nw.q;
     ancf_model_expand(out->model, out->u, out->q);
