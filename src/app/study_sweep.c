@@ -147,10 +147,6 @@ int sweep_parse(app_ctx *ctx, const char *cmd, int argc, char **argv, sweep_args
     }
     if (rc == APP_OK) rc = scene_args_parse(ctx, cmd, n_rest, rest, &s->a);
     ancf_free(rest);
-    if (rc == APP_OK && (s->a.json || s->a.samples)) {
-        fprintf(ctx->err, "%s: --samples is an option of run, not of the studies\n", cmd);
-        rc = APP_BAD_INPUT;
-    }
     if (rc == APP_OK && s->out) {
         char png[4096];
         snprintf(png, sizeof png, "%s.png", s->out);
