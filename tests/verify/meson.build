@@ -48,3 +48,8 @@ benchmark('ring-eigen', executable('bench_eigen', 'bench_eigen.c', dependencies:
 python3 = find_program('python3')
 test('studies', python3, args: [files('test_studies.py'), ancf_exe, meson.project_source_root() / 'scenes'],
   suite: 'verify', timeout: 600)
+
+# stability maps (issue 9, item 3): largest single load increment (half circle), largest stable
+# time step against 2/omega_max (pendulum); `ancf study stability --json`
+test('stability', python3, args: [files('test_stability.py'), ancf_exe, meson.project_source_root() / 'scenes'],
+  suite: 'verify', timeout: 300)
