@@ -11,8 +11,10 @@ add_project_arguments(cc.get_supported_arguments(['-Wshadow', '-Wstrict-prototyp
   '-Wmissing-prototypes', '-Wno-unused-parameter']), language: 'c')
 
 if get_option('fuzz')
-  # coverage instrumentation for libFuzzer in every library the targets link
-  add_project_arguments('-fsanitize=fuzzer-no-link', language: 'c')
+  # coverage instrumentation for libFuzzer in every library the targets link, except the
+  # numerics (tests/fuzz/coverage_ignore.txt)
+  add_project_arguments('-fsanitize=fuzzer-no-link', '-fsanitize-coverage-ignorelist=' +
+    meson.project_source_root() / 'tests/fuzz/coverage_ignore.txt', language: 'c')
 endif
 
 m_dep = cc.find_library('m')

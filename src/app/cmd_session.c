@@ -249,6 +249,7 @@ static void print_loaded(app_ctx *ctx, const char *verb, const app_session *s)
             s->model->n_elements, s->model->neq);
     if (s->n_settings) fprintf(ctx->out, " (%d setting%s applied)", s->n_settings, s->n_settings == 1 ? "" : "s");
     fputc('\n', ctx->out);
+    if (s->sizing[0]) fprintf(ctx->out, "%s\n", s->sizing);
 }
 
 int cmd_load(app_ctx *ctx, int argc, char **argv)
@@ -380,6 +381,7 @@ static void print_value(app_ctx *ctx, const app_session *s, const char *path, in
     } else {
         fprintf(ctx->out, "%s: not in the scene (the default applies)\n", path);
     }
+    if (s->sizing[0]) fprintf(ctx->out, "%s\n", s->sizing);
     if (was_solved) fprintf(ctx->out, "state: back to the reference\n");
 }
 

@@ -12,7 +12,7 @@ repl_src = files('repl.c', 'session.c', 'cmd_session.c', 'cmd_session_studies.c'
 ancf_exe = executable('ancf', repl_src,
   'main.c', 'commands.c', 'scene_args.c', 'describe.c', 'json_writer.c', 'json_sample.c', 'atomic_file.c',
   'cmd_run.c', 'study_static.c', 'study_path.c', 'study_dynamic.c', 'study_eigen.c', 'cmd_bench.c', 'cmd_reference.c',
-  'scene_solve.c', 'quantity.c', 'conv_fit.c', 'study_sweep.c', 'study_convergence.c', 'study_stability.c', 'study_stability_static.c',
+  'scene_solve.c', 'quantity.c', 'conv_fit.c', 'accuracy.c', 'study_sweep.c', 'study_convergence.c', 'study_stability.c', 'study_stability_static.c',
   'study_stability_dynamic.c', 'study_stability_dyn_out.c', 'cmd_study.c', 'render_cli.c', 'cmd_render.c', 'cmd_plot.c', default_scene_c,
   c_args: ['-DANCF_VERSION="' + meson.project_version() + '"'],
   include_directories: src_inc,

@@ -32,27 +32,11 @@ int app_quantity_dim(const app_quantity *q) { return q->kind == ANCF_Q_TIP ? 2 :
 
 int app_quantity_fits(const app_quantity *q, const ancf_scene_def *def, char *why, size_t n)
 {
-    const ancf_study_type t = def->study.type;
-    char nb[32];
-    ancf_quantity_name(q, nb, sizeof nb);
-    int ok;
     const char *need;
-    switch (q->kind) {
-    case ANCF_Q_CRITICAL_LOAD:
-        ok = t == ANCF_STUDY_PATH;
-        need = "a path study";
-        break;
-    case ANCF_Q_FREQUENCY:
-        ok = t == ANCF_STUDY_EIGEN && def->study.eigen.vibration;
-        need = "an eigen study with vibration modes";
-        break;
-    default:
-        ok = t == ANCF_STUDY_STATIC || t == ANCF_STUDY_DYNAMIC;
-        need = "a static or dynamic study";
-        break;
-    }
-    if (!ok) snprintf(why, n, "quantity '%s' needs %s", nb, need);
-    return ok;
+    char nb[32];
+    if (ancf_quantity_fits(q, (int)def->study.type, def->study.eigen.vibration, &need)) return 1;
+    snprintf(why, n, "quantity '%s' needs %s", ancf_quantity_name(q, nb, sizeof nb), need);
+    return 0;
 }
 
 double app_quantity_distance(const app_quantity *q, const double *a, const double *b)

@@ -1,6 +1,8 @@
 /* REPL session state: loading, settings re-validated as a whole, model, state, static solver. */
 #include "session.h"
 
+#include "accuracy.h"
+
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -64,6 +66,7 @@ typedef struct {
     ancf_scene_def def;
     ancf_model *model;
     double *u, *q;
+    char sizing[256];
 } candidate;
 
 static void candidate_free(candidate *c)
@@ -76,6 +79,29 @@ static void candidate_free(candidate *c)
     memset(c, 0, sizeof *c);
 }
 
+/* The scene's accuracy key: chooses beam.elements (or study.dt) as `run` does, silently, and
+   notes the choice in c->sizing. 0 with the reason in err when the tolerance is not reached. */
+static int size_accuracy(candidate *c, const char *source, char *err, size_t errlen)
+{
+    app_accuracy_report *r = ancf_malloc(sizeof *r);
+    if (!r) {
+        snprintf(err, errlen, "%s: out of memory", source);
+        return 0;
+    }
+    const int ok = app_accuracy_size(&c->def, r) == APP_OK;
+    char qn[32];
+    ancf_quantity_name(&c->def.accuracy.quantity, qn, sizeof qn);
+    if (!ok) snprintf(err, errlen, "%s: accuracy: %s", source, r->why);
+    else if (r->size_dt)
+        snprintf(c->sizing, sizeof c->sizing, "accuracy: dt = %.6g s (estimated %s error %.3g, order %.3g; %d runs, %.3f s)",
+                 r->dt, qn, r->estimate, r->order, r->n_runs, r->wall_s);
+    else
+        snprintf(c->sizing, sizeof c->sizing, "accuracy: %d elements (estimated %s error %.3g, order %.3g; %d runs, %.3f s)",
+                 r->chosen, qn, r->estimate, r->order, r->n_runs, r->wall_s);
+    ancf_free(r);
+    return ok;
+}
+
 /* Validates text (from path, NULL = default) with settings and builds the model into c,
    which takes text over (freed on failure too). */
 static int build(candidate *c, const char *path, char *text, const char *const *settings, int n, char *err,
@@ -86,6 +112,7 @@ static int build(candidate *c, const char *path, char *text, const char *const *
     const char *source = path ? path : "(default scene)";
     if (path && !(c->path = dup_str(path))) goto nomem;
     if (ancf_scene_load_string(text, source, settings, n, &c->def, err, errlen) != ANCF_OK) goto fail;
+    if (c->def.accuracy.given && !size_accuracy(c, source, err, errlen)) goto fail;
     char merr[512];
     if (ancf_model_build(&c->def, &c->model, merr, sizeof merr) != ANCF_OK) {
         snprintf(err, errlen, "%s: %s", source, merr);
@@ -121,6 +148,7 @@ static void commit(app_session *s, candidate *c, char **new_settings, int n)
     s->path = c->path;
     s->text = c->text;
     s->def = c->def;
+    memcpy(s->sizing, c->sizing, sizeof s->sizing);
     s->model = c->model;
     s->u = c->u;
     s->q = c->q;

@@ -48,6 +48,7 @@ typedef struct app_session {
     int n_settings;
     ancf_scene_def def;       /* effective definition: validated scene + settings */
     ancf_model *model;        /* built from def */
+    char sizing[256];         /* the accuracy key's choice ("" = the scene fixes its mesh) */
     unsigned long scene_gen;  /* grows whenever def and model change */
 
     /* The current state. */

@@ -88,10 +88,10 @@ static int run_once(app_ctx *ctx, const char *cmd, dy_ctx *c, int integrator, do
         }
     } else if (res.blowup || integrator == ANCF_DYN_EXPLICIT) {
         out->cls = integrator == ANCF_DYN_EXPLICIT ? DY_BLOWUP : DY_ENERGY;
-        snprintf(out->why, sizeof out->why, "at t = %.6g s: %s", res.t, res.message);
+        snprintf(out->why, sizeof out->why, "at t = %.6g s: %.200s", res.t, res.message);
     } else {
         out->cls = DY_NEWTON;
-        snprintf(out->why, sizeof out->why, "at t = %.6g s: %s", res.t, res.message);
+        snprintf(out->why, sizeof out->why, "at t = %.6g s: %.200s", res.t, res.message);
     }
     return APP_OK;
 }

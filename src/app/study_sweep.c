@@ -199,7 +199,7 @@ int sweep_variants(const sweep_args *s, sweep_variant *v, int max)
 int sweep_load(const sweep_args *s, const sweep_variant *v, int elements, double dt, ancf_scene_def *def)
 {
     scene_args b = s->a;
-    char buf[6][96];
+    char buf[7][96];
     int k = 0;
     if (v && v->formulation) snprintf(buf[k++], sizeof buf[0], "beam.formulation=%s", v->formulation);
     if (v && v->integrator) snprintf(buf[k++], sizeof buf[0], "study.integrator=%s", v->integrator);
@@ -207,6 +207,7 @@ int sweep_load(const sweep_args *s, const sweep_variant *v, int elements, double
     if (elements > 0) snprintf(buf[k++], sizeof buf[0], "beam.elements=%d", elements);
     if (dt > 0) snprintf(buf[k++], sizeof buf[0], "study.dt=%.17g", dt);
     if (s->t_end > 0) snprintf(buf[k++], sizeof buf[0], "study.t_end=%.17g", s->t_end);
+    if (s->base.accuracy.given || s->base.accuracy.unused) snprintf(buf[k++], sizeof buf[0], "accuracy=null");
     if (b.n_overrides + k > APP_MAX_OVERRIDES) {
         fprintf(s->ctx->err, "%s: too many --set options\n", s->cmd);
         return APP_BAD_INPUT;

@@ -11,6 +11,7 @@
     X(ANCF_ERR_MAX_ITER, "Newton iteration did not converge in max_iterations")     \
     X(ANCF_ERR_STEP_TOO_SMALL, "load step too small: step cutting gave up")         \
     X(ANCF_ERR_NOT_FINITE, "non-finite value (NaN or Inf) in the solution")         \
+    X(ANCF_ERR_BLOWUP, "energy grew without bound (unstable time step)")           \
     X(ANCF_ERR_INTERRUPTED, "interrupted")                                         \
     X(ANCF_ERR_UNSUPPORTED, "not supported")                                       \
     X(ANCF_ERR_IO, "input/output error")

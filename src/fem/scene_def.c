@@ -20,6 +20,8 @@ void ancf_scene_def_defaults(ancf_scene_def *d)
     d->study.tolerance = 1e-10;
     d->study.max_iterations = 25;
     strcpy(d->study.linear_solver, "default");
+    d->accuracy.start_elements = 2;
+    d->accuracy.max_elements = 4096;
 }
 
 int ancf_quantity_parse(const char *text, ancf_quantity_def *q)
@@ -52,4 +54,19 @@ const char *ancf_quantity_name(const ancf_quantity_def *q, char *buf, size_t n)
     if (q->kind == ANCF_Q_FREQUENCY) snprintf(buf, n, "frequency:%d", q->mode);
     else snprintf(buf, n, "%s", names[q->kind]);
     return buf;
+}
+
+int ancf_quantity_fits(const ancf_quantity_def *q, int study, int vibration, const char **need)
+{
+    switch (q->kind) {
+    case ANCF_Q_CRITICAL_LOAD:
+        *need = "a path study";
+        return study == ANCF_STUDY_PATH;
+    case ANCF_Q_FREQUENCY:
+        *need = "an eigen study with vibration modes";
+        return study == ANCF_STUDY_EIGEN && vibration;
+    default:
+        *need = "a static or dynamic study";
+        return study == ANCF_STUDY_STATIC || study == ANCF_STUDY_DYNAMIC;
+    }
 }

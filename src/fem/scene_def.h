@@ -164,8 +164,31 @@ typedef struct {
 /* Parses "tip", "tip.x", "tip.y", "critical-load", "frequency" (mode 1) or "frequency:K"
    (1 <= K <= 1000). Returns 1, or 0 for anything else. */
 int ancf_quantity_parse(const char *text, ancf_quantity_def *q);
+/* 1 if a study of type `study` (with vibration modes when eigen: `vibration`) produces q: tip
+   needs a static or dynamic study, critical-load a path study, frequency an eigen study with
+   vibration modes; else 0 with *need naming what it needs ("a path study", ...). */
+int ancf_quantity_fits(const ancf_quantity_def *q, int study, int vibration, const char **need);
 /* Writes the canonical name (e.g. "frequency:2") into buf (n >= 16); returns buf. */
 const char *ancf_quantity_name(const ancf_quantity_def *q, char *buf, size_t n);
+
+/* accuracy: the discretisation chosen by the program so that the estimated error of a
+   quantity is below a tolerance (src/app/accuracy.h does the sizing). Either beam.elements or
+   (dynamic study) study.dt is left out of the scene and chosen (when both are given the key
+   is unused: a fixed discretisation wins, so --set beam.elements=N works on a sized scene);
+   the loader checks which and
+   fills the defaults of the sizing keys. */
+typedef struct {
+    int given;              /* 1: the scene has an "accuracy" key that sizes the discretisation */
+    int unused;             /* 1: it has one, but beam.elements (and a dynamic study's dt) are
+                               given, so nothing is left to choose: the fixed values win */
+    ancf_quantity_def quantity;
+    double tolerance;       /* > 0, in the quantity's unit (m, N, Hz) */
+    int size_dt;            /* 0: beam.elements is chosen; 1: study.dt (dynamic, elements given) */
+    int start_elements;     /* first mesh of the doubling sequence, default 2 (3 on a circle) */
+    int max_elements;       /* finest mesh allowed, default 4096 */
+    double start_dt;        /* size_dt: first step of the halving sequence (default t_end / 10) */
+    double min_dt;          /* size_dt: smallest step allowed (default start_dt / 4096) */
+} ancf_accuracy_def;
 
 typedef struct {
     char name[ANCF_NAME_MAX];
@@ -179,10 +202,12 @@ typedef struct {
     int n_loads;
     ancf_load_def loads[ANCF_MAX_LOADS];
     ancf_study_def study;
+    ancf_accuracy_def accuracy; /* given = 0 when the scene has no "accuracy" key */
 } ancf_scene_def;
 
 /* Fills d with the defaults the scene format documents (no geometry, no supports or loads;
-   formulation proposed with quadrature 5/3; static study with 10 steps, tol 1e-10). */
+   formulation proposed with quadrature 5/3; static study with 10 steps, tol 1e-10; no
+   accuracy key, its sizing defaults start_elements 2, max_elements 4096). */
 void ancf_scene_def_defaults(ancf_scene_def *d);
 
 #endif

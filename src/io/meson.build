@@ -3,6 +3,7 @@ cjson_dep = dependency('libcjson')
 
 io_lib = static_library('ancf_io', [
     'io_text.c',
+    'json_alloc.c',
     'did_you_mean.c',
     'json_path.c',
     'json_lines.c',
@@ -18,6 +19,7 @@ io_lib = static_library('ancf_io', [
     'scene_study_dynamic.c',
     'scene_study_eigen.c',
     'scene_study_path.c',
+    'scene_accuracy.c',
     'scene_overrides.c',
     'scene_io.c',
     'scene_save.c',

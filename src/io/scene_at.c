@@ -35,7 +35,7 @@ static int parse_at_name(sc_ctx *c, const cJSON *v, const char *path, ancf_at_de
         out->kind = ANCF_AT_START;
     } else {
         out->kind = ANCF_AT_END;
-        out->node = c->nodes - 1;
+        out->node = c->nodes - 1; /* -1 while the element count is unknown (accuracy) */
         out->s = c->length;
     }
     return 1;
@@ -57,6 +57,10 @@ int sc_parse_at(sc_ctx *c, const cJSON *v, const char *path, ancf_at_def *out)
     if (node && s) return sc_fail(c, path, "give either 'node' or 's', not both");
     if (node) {
         sc_path_key(p, path, "node");
+        if (c->nodes == 0) /* beam.elements left to the accuracy key */
+            return sc_fail(c, p,
+                           "a node index needs beam.elements, which this scene leaves to the accuracy key; "
+                           "give the point as {\"s\": arc_length}");
         snprintf(expect, sizeof expect, "a node index from 0 to %d (the beam has %d nodes)",
                  c->nodes - 1, c->nodes);
         out->kind = ANCF_AT_NODE;

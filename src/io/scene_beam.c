@@ -77,12 +77,19 @@ int sc_parse_beam(sc_ctx *c, const cJSON *beam, const char *path)
     if (!sc_parse_geometry(c, v, p, &d->geometry, &c->length)) return 0;
     c->closed = d->geometry.type == ANCF_GEOM_CIRCLE;
 
-    if (!sc_require(c, beam, path, "elements", &v)) return 0;
-    sc_path_key(p, path, "elements");
-    if (!sc_int(c, v, p, 1, 0, MAX_ELEMENTS, NULL, &d->elements)) return 0;
-    if (c->closed && d->elements < 3)
-        return sc_fail(c, p, "a circle needs at least 3 elements, got %d", d->elements);
-    c->nodes = c->closed ? d->elements : d->elements + 1;
+    /* with an accuracy key the element count may be left to the program (elements stays 0,
+       nodes unknown: 0) */
+    if (c->accuracy && !sc_member(beam, "elements")) {
+        d->elements = 0;
+        c->nodes = 0;
+    } else {
+        if (!sc_require(c, beam, path, "elements", &v)) return 0;
+        sc_path_key(p, path, "elements");
+        if (!sc_int(c, v, p, 1, 0, MAX_ELEMENTS, NULL, &d->elements)) return 0;
+        if (c->closed && d->elements < 3)
+            return sc_fail(c, p, "a circle needs at least 3 elements, got %d", d->elements);
+        c->nodes = c->closed ? d->elements : d->elements + 1;
+    }
 
     if ((v = sc_member(beam, "formulation"))) {
         int i;

@@ -201,9 +201,10 @@ int sc_int(sc_ctx *c, const cJSON *v, const char *path, long lo, long hi, long c
     }
     if (!cJSON_IsNumber(v)) return expected(c, v, path, expect);
     x = v->valuedouble;
-    if (!isfinite(x) || x != floor(x) || x < (double)lo || (hi >= lo && x > (double)hi))
+    const int overflow = x == HUGE_VAL && hi < lo; /* 1e999: above any limit, say so */
+    if (!overflow && (!isfinite(x) || x != floor(x) || x < (double)lo || (hi >= lo && x > (double)hi)))
         return expected(c, v, path, expect);
-    if (x > (double)limit) {
+    if (overflow || x > (double)limit) {
         char got[IO_CLIP + 32];
         sc_got(c, path, v, got, sizeof got);
         return sc_fail(c, path, "too large: %s (the limit is %ld)", got, limit);

@@ -23,6 +23,8 @@ typedef struct {
     double length;            /* arc length of the centreline */
     int nodes;                /* number of nodes */
     int closed;               /* 1 for a circle */
+    int accuracy;             /* 1: the scene has an "accuracy" key, so beam.elements (or a
+                                 dynamic study's dt) may be left out; nodes is 0 until known */
 } sc_ctx;
 
 /* Reports a failure at path (the line is that of the deepest part of path that exists; a

@@ -75,6 +75,12 @@ int sc_parse_geometry(sc_ctx *c, const cJSON *g, const char *path, ancf_geometry
             !member_number(c, g, path, "start_angle", 0, &out->start_angle_deg) ||
             !member_number(c, g, path, "sweep", 0, &out->sweep_deg))
             return 0;
+        if (!(fabs(out->start_angle_deg) <= 360)) { /* a huge angle would overflow to NaN in radians */
+            char got[IO_CLIP + 32];
+            sc_path_key(p, path, "start_angle");
+            sc_got(c, p, sc_member(g, "start_angle"), got, sizeof got);
+            return sc_fail(c, p, "expected an angle from -360 to 360 degrees, got %s", got);
+        }
         if (out->sweep_deg == 0 || fabs(out->sweep_deg) > 360) {
             char got[IO_CLIP + 32];
             sc_path_key(p, path, "sweep");

@@ -9,6 +9,7 @@
 
 #include "core/alloc.h"
 #include "io/io_text.h"
+#include "io/json_alloc.h"
 #include "io/json_lines.h"
 #include "io/scene_overrides.h"
 #include "io/scene_schema.h"
@@ -87,8 +88,13 @@ static ancf_status parse_json(const char *text, size_t len, const char *source, 
                 jl_line_of(text, (size_t)(nul - text)));
         return ANCF_ERR_INVALID;
     }
+    io_json_begin();
     *root = cJSON_ParseWithLengthOpts(text, len + 1, &end, 0);
     pos = end && end >= text ? (size_t)(end - text) : 0;
+    if (!*root && io_json_out_of_memory()) {
+        io_errf(err, errlen, "%s: out of memory", source);
+        return ANCF_ERR_NOMEM;
+    }
     if (*root) {
         while (pos < len && is_space(text[pos])) pos++;
         if (pos == len) return ANCF_OK;
@@ -106,7 +112,6 @@ static ancf_status load_text(const char *text, size_t len, const char *source,
                              const char *const *overrides, int n_overrides, ancf_scene_def *out,
                              char *err, size_t errlen)
 {
-    static cJSON_Hooks hooks = {ancf_malloc, ancf_free};
     ancf_scene_def def;
     cJSON *root = NULL;
     jl_map map;
@@ -116,7 +121,6 @@ static ancf_status load_text(const char *text, size_t len, const char *source,
 
     if (!source) source = "<string>";
     if (err && errlen) err[0] = '\0';
-    cJSON_InitHooks(&hooks);
     st = parse_json(text, len, source, &root, err, errlen);
     if (st != ANCF_OK) return st;
     if (jl_init(&map) != JL_OK) {

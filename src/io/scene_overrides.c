@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "io/io_text.h"
+#include "io/json_alloc.h"
 #include "io/json_path.h"
 
 static const char *kind_of(const cJSON *v)
@@ -30,7 +31,13 @@ static cJSON *parse_value(const char *text, const char *path, int *is_json, ancf
 {
     size_t len = strlen(text), i = 0;
     const char *end = NULL;
+    io_json_begin();
     cJSON *item = cJSON_ParseWithLengthOpts(text, len + 1, &end, 0);
+    if (!item && io_json_out_of_memory()) {
+        io_errf(err, errlen, "--set %s: out of memory", path);
+        *st = ANCF_ERR_NOMEM;
+        return NULL;
+    }
     if (item && end && !only_space(text, (size_t)(end - text), len)) {
         cJSON_Delete(item);
         item = NULL;
@@ -152,6 +159,9 @@ static ancf_status apply_one(cJSON *root, jl_map *m, const char *s, int k, char 
                 cJSON_Delete(item);
                 return nomem(err, errlen, full);
             }
+            /* cJSON 1.7.15 replaces an object member even when copying its key failed: the
+               item is then in the tree without a name (the caller deletes the tree) */
+            if (child && c->index < 0 && !item->string) return nomem(err, errlen, full);
             if (mchild < 0 && (mchild = jl_add_child(m, node, c, k)) < 0)
                 return nomem(err, errlen, full);
             jl_reset(m, mchild, k);

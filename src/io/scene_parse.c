@@ -1,8 +1,8 @@
-/* The top level of a scene file: name, description, beam, supports, loads, study. */
+/* The top level of a scene file: name, description, beam, supports, loads, study, accuracy. */
 #include "io/scene_schema.h"
 
 static const char *const root_keys[] = {"name", "description", "beam", "supports", "loads",
-                                        "study", NULL};
+                                        "study", "accuracy", NULL};
 
 int sc_parse_scene(sc_ctx *c, const cJSON *root)
 {
@@ -14,6 +14,10 @@ int sc_parse_scene(sc_ctx *c, const cJSON *root)
         return sc_fail(c, "", "expected a JSON object at the top level, got %s", got);
     }
     if (!sc_keys(c, root, "", root_keys, NULL)) return 0;
+    /* beam.elements or study.dt may be missing; "accuracy": null is no accuracy key (so that
+       --set accuracy=null runs a sized scene on a fixed mesh) */
+    const cJSON *acc = sc_member(root, "accuracy");
+    c->accuracy = acc != NULL && !cJSON_IsNull(acc);
     if ((v = sc_member(root, "name")) && !sc_string(c, v, "name", d->name, sizeof d->name))
         return 0;
     if ((v = sc_member(root, "description")) &&
@@ -23,5 +27,6 @@ int sc_parse_scene(sc_ctx *c, const cJSON *root)
     if ((v = sc_member(root, "supports")) && !sc_parse_supports(c, v, "supports")) return 0;
     if ((v = sc_member(root, "loads")) && !sc_parse_loads(c, v, "loads")) return 0;
     if ((v = sc_member(root, "study")) && !sc_parse_study(c, v, "study")) return 0;
+    if (c->accuracy && !sc_parse_accuracy(c, acc, "accuracy")) return 0;
     return 1;
 }

@@ -9,6 +9,7 @@
 #include "core/alloc.h"
 #include "io/did_you_mean.h"
 #include "io/io_text.h"
+#include "io/json_alloc.h"
 #include "io/json_lines.h"
 #include "io/json_path.h"
 #include "io/scene_overrides.h"
@@ -93,7 +94,6 @@ static void tree_free(tree *t)
 static ancf_status tree_build(tree *t, const char *text, const char *source,
                               const char *const *overrides, int n, char *err, size_t errlen)
 {
-    static cJSON_Hooks hooks = {ancf_malloc, ancf_free};
     int line = 1;
     memset(t, 0, sizeof *t);
     if (!source) source = "<string>";
@@ -101,8 +101,12 @@ static ancf_status tree_build(tree *t, const char *text, const char *source,
         io_errf(err, errlen, "%s: no scene text", source);
         return ANCF_ERR_INVALID;
     }
-    cJSON_InitHooks(&hooks);
+    io_json_begin();
     t->root = cJSON_ParseWithLengthOpts(text, strlen(text) + 1, NULL, 0);
+    if (!t->root && io_json_out_of_memory()) {
+        io_errf(err, errlen, "%s: out of memory", source);
+        return ANCF_ERR_NOMEM;
+    }
     if (!t->root) {
         io_errf(err, errlen, "%s: syntax error (load the scene for the details)", source);
         return ANCF_ERR_INVALID;

@@ -11,7 +11,11 @@
    - at.s must lie in [0, length]; up to 1e-12 (relative) beyond the end counts as the end.
      Filled members: start -> node 0, s 0; end -> node nodes-1, s length; middle -> s
      length/2; on a circle "start" and "end" are {"node": 0}.
-   - Only the first problem is reported, in schema order (beam before supports and loads). */
+   - Only the first problem is reported, in schema order (beam before supports and loads;
+     accuracy last, as it is checked against the study).
+   - With an "accuracy" key, beam.elements (or a dynamic study's dt) may be left out for the
+     program to choose; then {"node": i} positions are errors (their meaning would change
+     with the mesh). */
 #ifndef ANCF_IO_SCENE_SCHEMA_H
 #define ANCF_IO_SCENE_SCHEMA_H
 
@@ -41,5 +45,11 @@ int sc_parse_loads(sc_ctx *c, const cJSON *v, const char *path);
 
 /* study: a table of study types, each with its own parser (unimplemented ones rejected). */
 int sc_parse_study(sc_ctx *c, const cJSON *v, const char *path);
+
+/* accuracy: quantity (ancf_quantity_parse, fitting the study), tolerance, and the sizing
+   keys of what is left out (beam.elements: start_elements, max_elements; a dynamic study's
+   dt: start_dt, min_dt), defaults filled; exactly one of beam.elements and study.dt must be
+   missing. Needs beam and study parsed (c->accuracy set before them). */
+int sc_parse_accuracy(sc_ctx *c, const cJSON *v, const char *path);
 
 #endif

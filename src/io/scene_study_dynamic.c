@@ -17,6 +17,10 @@ static const char *const newton_modes[] = {"modified", "full", NULL};
 static const char *const linear_solvers[] = {"default", "klu", "cholmod", "umfpack", "dense", NULL};
 static const char *const velocity_keys[] = {"velocity", "angular_velocity", "center", NULL};
 
+/* Fixed steps t_end / dt at most: beyond it the run would not end in any useful time (and the
+   step count would overflow); adaptive runs take dt only as their first step. */
+#define MAX_FIXED_STEPS 1e9
+
 #define MAX_POINTS ((int)(sizeof ((ancf_dynamic_def *)0)->points / sizeof ((ancf_dynamic_def *)0)->points[0]))
 
 /* Fails with "expected EXPECT, got ..." for the value m at path p. */
@@ -94,16 +98,25 @@ int sc_parse_study_dynamic(sc_ctx *c, const cJSON *v, const char *path, ancf_stu
         sc_path_key(p, path, "integrator");
         if (!sc_enum(c, m, p, "integrator", integrators, &d->integrator)) return 0;
     }
-    if (!sc_require(c, v, path, "dt", &m)) return 0;
-    sc_path_key(p, path, "dt");
-    if (!sc_positive(c, m, p, &d->dt)) return 0;
+    /* with an accuracy key dt may be left to the program (dt stays 0, and the checks against
+       it wait for the chosen step: src/app/accuracy.c) */
+    const int dt_open = c->accuracy && !sc_member(v, "dt");
+    if (!dt_open) {
+        if (!sc_require(c, v, path, "dt", &m)) return 0;
+        sc_path_key(p, path, "dt");
+        if (!sc_positive(c, m, p, &d->dt)) return 0;
+    }
     if (!sc_require(c, v, path, "t_end", &m)) return 0;
     if (!number_member(c, v, path, "t_end", 0, 1, 1e12, "a number >= 0", &d->t_end)) return 0;
     d->output_every = d->dt;
     if ((m = sc_member(v, "output_every"))) {
         char expect[64];
-        snprintf(expect, sizeof expect, "a number >= dt (%.9g)", d->dt);
-        if (!number_member(c, v, path, "output_every", d->dt * (1 - 1e-12), 1, 1e12, expect, &d->output_every))
+        if (dt_open)
+            snprintf(expect, sizeof expect, "a positive number");
+        else
+            snprintf(expect, sizeof expect, "a number >= dt (%.9g)", d->dt);
+        if (!number_member(c, v, path, "output_every", d->dt * (1 - 1e-12), !dt_open, 1e12, expect,
+                           &d->output_every))
             return 0;
     }
     if (!number_member(c, v, path, "rho_inf", 0, 1, 1, "a number from 0 to 1", &d->rho_inf)) return 0;
@@ -136,13 +149,20 @@ int sc_parse_study_dynamic(sc_ctx *c, const cJSON *v, const char *path, ancf_stu
         /* 0 = the default (dt * 1e-6, output_every) */
         char expect[80];
         snprintf(expect, sizeof expect, "a number from 0 (default) to dt (%.9g)", d->dt);
-        if (!number_member(c, v, path, "dt_min", 0, 1, d->dt, expect, &d->dt_min)) return 0;
+        if (dt_open) snprintf(expect, sizeof expect, "a number >= 0 (0: default)");
+        if (!number_member(c, v, path, "dt_min", 0, 1, dt_open ? 1e12 : d->dt, expect, &d->dt_min)) return 0;
         snprintf(expect, sizeof expect, "0 (default) or a number >= dt (%.9g)", d->dt);
+        if (dt_open) snprintf(expect, sizeof expect, "a number >= 0 (0: default)");
         if ((m = sc_member(v, "dt_max"))) {
             sc_path_key(p, path, "dt_max");
             if (!sc_number(c, m, p, expect, &d->dt_max)) return 0;
             if (!(d->dt_max == 0 || (d->dt_max >= d->dt && d->dt_max <= 1e12))) return expected(c, m, p, expect);
         }
+    }
+    if (!dt_open && !d->adaptive && !(d->t_end / d->dt <= MAX_FIXED_STEPS)) {
+        sc_path_key(p, path, "dt");
+        return sc_fail(c, p, "too small for t_end = %.9g s: %.3g fixed steps (the limit is %.0f; raise dt or "
+                             "use adaptive stepping)", d->t_end, d->t_end / d->dt, MAX_FIXED_STEPS);
     }
     if ((m = sc_member(v, "initial_velocity"))) {
         sc_path_key(p, path, "initial_velocity");

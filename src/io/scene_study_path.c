@@ -2,6 +2,7 @@
    point detection, equilibria at given loads, Newton settings. */
 #include "io/scene_study_path.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -94,9 +95,12 @@ static int parse_report_loads(sc_ctx *c, const cJSON *v, const char *path, ancf_
 static int at_node(const sc_ctx *c, const ancf_at_def *at)
 {
     const int ne = c->closed ? c->nodes : c->nodes - 1;
+    /* the element count left to the accuracy key (nodes 0): only the ends are known nodes */
+    const int last = c->nodes > 0 ? c->nodes - 1 : INT_MAX;
     if (at->kind == ANCF_AT_START) return 0;
-    if (at->kind == ANCF_AT_END) return c->closed ? 0 : c->nodes - 1;
+    if (at->kind == ANCF_AT_END) return c->closed ? 0 : last;
     if (at->kind == ANCF_AT_NODE) return at->node;
+    if (c->nodes == 0) return at->s == 0 ? 0 : at->s == c->length ? (c->closed ? 0 : last) : -1;
     const double k = at->s / (c->length / ne), r = floor(k + 0.5);
     if (fabs(k - r) > 1e-9) return -1;
     return (int)r >= ne && c->closed ? 0 : (int)r;

@@ -42,6 +42,8 @@ ancf_status ancf_dynamic_options_check(const ancf_dynamic_options *o, char *err,
         return bad(err, n, "integrator: unknown integrator");
     if (!(o->dt > 0) || !isfinite(o->dt)) return bad(err, n, "dt: expected a positive time step");
     if (!(o->t_end >= 0) || !isfinite(o->t_end)) return bad(err, n, "t_end: expected a time >= 0");
+    if (!o->adaptive && !(o->t_end / o->dt <= 1e9)) /* the step count must fit (the loader's limit) */
+        return bad(err, n, "dt: too small for t_end: more than 1e9 fixed steps");
     if (!(o->output_every == 0 || (isfinite(o->output_every) && o->output_every >= o->dt * (1 - 1e-12))))
         return bad(err, n, "output_every: expected 0 (every step) or an interval >= dt");
     if (!(o->rho_inf >= 0 && o->rho_inf <= 1)) return bad(err, n, "rho_inf: expected a number from 0 to 1");
@@ -642,18 +644,18 @@ ancf_status ancf_dynamics_run(ancf_dynamics *d, const ancf_dyn_callbacks *cb, an
         e.drift = e.total - E0;
         smax = fmax(smax, energy_scale(&e));
         if (!isfinite(e.total) || fabs(e.drift) > o->blowup_ratio * smax) {
-            st = ANCF_ERR_DIVERGED;
+            st = ANCF_ERR_BLOWUP;
             res->blowup = 1;
             if (!isfinite(e.total))
-                snprintf(res->message, sizeof res->message,
-                         "energy blow-up: non-finite state in the step from t = %.9g s (dt = %.3g s)%s", t, h,
+                snprintf(res->message, sizeof res->message, "%s: non-finite state in the step from t = %.9g s "
+                         "(dt = %.3g s)%s", ancf_status_str(st), t, h,
                          implicit ? "" : "; the step is above the explicit stability limit");
             else
                 snprintf(res->message, sizeof res->message,
-                         "energy blow-up in the step from t = %.9g s: |E - E0| = %.3g J exceeds %.2g x the "
+                         "%s: |E - E0| = %.3g J in the step from t = %.9g s exceeds %.2g x the "
                          "energy scale %.3g J (dt = %.3g s%s)",
-                         t, fabs(e.drift), o->blowup_ratio, smax, h,
-                         implicit ? "" : ", above the explicit stability limit");
+                         ancf_status_str(st), fabs(e.drift), t, o->blowup_ratio, smax, h,
+                         implicit ? "" : ", above the explicit limit");
             e = e_prev;
             break;
         }

@@ -91,7 +91,7 @@ typedef struct {
     double max_kinetic;       /* max over the steps of the kinetic energy */
     double max_drift;         /* max over the steps of |E - E0| */
     double max_rise;          /* max over the steps of E - E0 (0 if E never rose) */
-    int blowup;               /* stopped by the energy blow-up test (status ANCF_ERR_DIVERGED) */
+    int blowup;               /* stopped by the energy blow-up test (status ANCF_ERR_BLOWUP) */
     char message[200];        /* why the run stopped early ("" when completed) */
 } ancf_dynamic_result;
 
@@ -157,7 +157,7 @@ double ancf_dynamics_omega_max(ancf_dynamics *d, int max_iter);
 /* Integrates from the initial state (t = 0) to opt.t_end. The initial acceleration is the
    consistent one, M a0 = -r(u0). Calls the callbacks as documented; allocates nothing after
    the first factorisations. The final state (u, v, acc of d) is always the last completed
-   step; res->status tells why the run stopped (ANCF_OK when completed): ANCF_ERR_DIVERGED
+   step; res->status tells why the run stopped (ANCF_OK when completed): ANCF_ERR_BLOWUP
    with res->message for an energy blow-up (non-finite values or |E - E0| above
    blowup_ratio times the energy scale), the Newton status when a step failed to converge
    (fixed step) or the step fell below dt_min (adaptive: ANCF_ERR_STEP_TOO_SMALL),

@@ -27,7 +27,21 @@ bad_input_cases = [
   'dyn_output_every_below_dt', 'dyn_rho_inf_range', 'dyn_bad_integrator', 'dyn_bad_newton',
   'dyn_unknown_key', 'dyn_adaptive_explicit', 'dyn_adaptive_not_bool', 'dyn_velocity_key',
   'dyn_points_off_beam', 'dyn_massless',
+  # issue 8: limits instead of allocation failures or overflow, non-JSON numbers, long input
+  'elements_int_max', 'elements_1e12', 'elements_beyond_int64', 'long_number',
+  'nan_literal', 'infinity_literal', 'E_overflow', 'section_overflow', 'arc_start_angle_huge',
+  'dyn_too_many_steps', 'long_line', 'long_description', 'long_key', 'long_string_value',
+  # issue 9: the accuracy key
+  'accuracy_not_object', 'accuracy_wrong_type', 'accuracy_negative_tolerance', 'accuracy_missing_tolerance',
+  'accuracy_unknown_quantity', 'accuracy_unknown_key', 'accuracy_quantity_study',
+  'accuracy_node_position', 'accuracy_dt_key_static', 'accuracy_max_below_start',
+  'accuracy_dynamic_both_missing', 'accuracy_none_elements_missing',
 ]
+
+long_word = 'x' # 2^14 = 16384 bytes, for an override far longer than any buffer
+foreach i : range(14)
+  long_word += long_word
+endforeach
 
 # [name, --set arguments] applied to the valid good.json; expected lines in overrides/NAME.expected
 bad_input_overrides = [
@@ -44,6 +58,9 @@ bad_input_overrides = [
                           'beam.formulation=st-venant-kirchhoff']],
   ['set_circle_keeps_line_keys', ['beam.geometry.type=circle']],
   ['set_unsupported_study', ['study.type=dynamic']],
+  ['set_elements_1e12', ['beam.elements=1e12']],
+  ['set_elements_overflow', ['beam.elements=1e999']],
+  ['set_long_value', ['beam.formulation=' + long_word]],
 ]
 
 case_dir = 'tests/bad-input/cases'
@@ -78,6 +95,20 @@ if is_variable('ancf_exe')
       workdir: meson.project_source_root(),
       suite: 'bad-input')
   endforeach
+  # a scene path that is a directory, an unreadable scene file (chmod 000; as root run as the
+  # user nobody, or skipped), the dynamic study's CSV where it cannot be written
+  test('scene_is_directory', sh,
+    args: [run_case, ancf_exe, 'tests/bad-input/cases', 'tests/bad-input/special/scene_is_directory.expected'],
+    workdir: meson.project_source_root(),
+    suite: 'bad-input')
+  test('scene_unreadable', sh,
+    args: [meson.current_source_dir() / 'run_unreadable.sh', ancf_exe, 'tests/bad-input/good.json'],
+    workdir: meson.project_source_root(),
+    suite: 'bad-input')
+  test('dyn_csv_unwritable', sh,
+    args: [meson.current_source_dir() / 'run_csv_unwritable.sh', ancf_exe, 'tests/bad-input/dyn_csv.json'],
+    workdir: meson.project_source_root(),
+    suite: 'bad-input')
   # an explicit step above the stability limit: warned, run, stopped cleanly (exit status 1)
   test('dyn_explicit_unstable', sh,
     args: [meson.current_source_dir() / 'run_unstable.sh', ancf_exe,

@@ -13,7 +13,8 @@ fail() { echo "$*"; status=1; }
 [ "$rc" -eq 1 ] || fail "exit status $rc, expected 1"
 head -n 1 "$tmp/stderr" | grep -q '^warning: dt = .* is above the explicit stability limit 2/omega_max = ' ||
     fail "no stability warning before the run"
-grep -q '^run: dynamic study stopped: energy blow-up ' "$tmp/stderr" || fail "no clean stop with the reason"
+grep -q '^run: dynamic study stopped: energy grew without bound (unstable time step): ' "$tmp/stderr" ||
+    fail "no clean stop with the reason (ANCF_ERR_BLOWUP's text)"
 grep -q '"status":"energy blow-up"' "$tmp/stdout" || fail "JSON status is not 'energy blow-up'"
 grep -q '"completed":false' "$tmp/stdout" || fail "JSON does not say completed false"
 if grep -qi 'nan\|inf\|null' "$tmp/stdout"; then fail "non-finite values in the JSON"; fi

@@ -249,7 +249,7 @@ static void test_lines(void)
                  "height [, density] or EA, EI [, rhoA]");
     expect_error(weird_key, NULL, 0,
                  "t.json:3: a?b: unknown key 'a?b' (known keys: name, description, beam, supports, "
-                 "loads, study)");
+                 "loads, study, accuracy)");
     expect_error(unknown_deep, NULL, 0,
                  "t.json:5: supports[1].slope: unknown key 'slope' for a 'pinned' support (known "
                  "keys: at, type)");
@@ -320,7 +320,7 @@ static void test_limits(void)
     expect_error("{\"beam\": 1e400}", NULL, 0, "t.json:1: beam: expected an object, got 1e400");
     expect_error("{\"beam\": {\"geometry\": {\"type\": \"line\", \"start\": [0, 0], "
                  "\"end\": [1, 0]}, \"elements\": 1e400}}",
-                 NULL, 0, "t.json:1: beam.elements: expected an integer >= 1, got 1e400");
+                 NULL, 0, "t.json:1: beam.elements: too large: 1e400 (the limit is 1000000)");
 
     /* tiny and missing error buffers */
     ENSURE(ancf_scene_load_string("{", "t.json", NULL, 0, &d, small, sizeof small) == ANCF_ERR_INVALID);

@@ -1,8 +1,9 @@
 /* Time-integration checks without scene files: free fall exact for every integrator (constant
    acceleration is integrated exactly), the rigid-rotation kinetic energy, energy balance with
    the work of a dead force and of a torque, no allocation in the time loop, interrupt keeping
-   the last completed step, a clean stop on an explicit blow-up, output times, adaptive steps,
-   generalized-alpha at rho_inf = 1 equal to the trapezoidal rule, and option checks. */
+   the last completed step, a clean stop with ANCF_ERR_BLOWUP on an explicit blow-up, output
+   times, adaptive steps, generalized-alpha at rho_inf = 1 equal to the trapezoidal rule, and
+   option checks. */
 #include <math.h>
 #include <signal.h>
 #include <string.h>
@@ -266,8 +267,9 @@ static void test_explicit_blowup(void)
     watch wt = {m, 0, 0, 0, 0, 0.0, 0, 0, 0, NULL, 0};
     const ancf_dyn_callbacks cb = {on_output, NULL, 0.0, &wt};
     ancf_dynamic_result res;
-    ENSURE(ancf_dynamics_run(&d, &cb, &res) == ANCF_ERR_DIVERGED);
-    ENSURE(strstr(res.message, "energy blow-up") != NULL);
+    ENSURE(ancf_dynamics_run(&d, &cb, &res) == ANCF_ERR_BLOWUP);
+    ENSURE(res.status == ANCF_ERR_BLOWUP && res.blowup && !res.completed);
+    ENSURE(strstr(res.message, "energy grew without bound (unstable time step)") != NULL);
     ENSURE(res.t < 2.0 && res.steps > 0);
     ENSURE(all_finite(d.u, m->neq) && all_finite(d.v, m->neq) && isfinite(res.e_end.total));
     ENSURE_CLOSE(wt.t_last, res.t, 0.0);

@@ -50,6 +50,15 @@ test('studies', python3, args: [files('test_studies.py'), ancf_exe, meson.projec
   suite: 'verify', timeout: 600)
 
 # stability maps (issue 9, item 3): largest single load increment (half circle), largest stable
-# time step against 2/omega_max (pendulum); `ancf study stability --json`
+# time step against 2/omega_max (pendulum); `ancf study stability --json`. It writes a chart:
+# Mesa keeps allocations until exit (tests/snapshot/lsan.supp, for the sanitizer build).
 test('stability', python3, args: [files('test_stability.py'), ancf_exe, meson.project_source_root() / 'scenes'],
+  suite: 'verify', timeout: 300,
+  env: ['LSAN_OPTIONS=suppressions=' + meson.project_source_root() / 'tests/snapshot/lsan.supp' + ':print_suppressions=0'])
+
+# scenes sized to a tolerance (issue 9, item 4): the "accuracy" key on the cantilever tip (1e-6,
+# 1e-8: chosen mesh below, next coarser above, against the elastica), the pendulum's dt
+# (against a 256x finer step), an unreachable tolerance (exit status 1); its bad-input cases
+# are in tests/bad-input (accuracy_*)
+test('accuracy', python3, args: [files('test_accuracy.py'), ancf_exe, meson.project_source_root() / 'scenes'],
   suite: 'verify', timeout: 300)

@@ -11,9 +11,14 @@
      generalized-alpha energy never rises above its initial value (1e-9 of it).
    Also printed, not asserted: the bisection over 5000 steps instead of 500, and how far the
    implicit schemes get at 100 x the step on the released pendulum with full gravity, where
-   Newton (not stability) limits the step. */
+   Newton (not stability) limits the step.
+   A blow-up must stop the run with ANCF_ERR_BLOWUP (not a Newton status). With ANCF_QUICK=1
+   (the valgrind test setup) only 8 and 16 elements are run, with the same assertions, and
+   the unasserted 5000-step bisection and full-gravity runs are skipped. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "dyn_util.h"
 #include "test_macros.h"
@@ -31,8 +36,12 @@ static ancf_status run_explicit(const dyn_problem *p, double dt, int steps, ancf
 int main(void)
 {
     const int ns[5] = {8, 16, 32, 64, 128};
+    const char *quick_env = getenv("ANCF_QUICK");
+    const int quick = quick_env && strcmp(quick_env, "1") == 0;
+    const int n_sizes = quick ? 2 : 5;
+    if (quick) printf("ANCF_QUICK=1: 8 and 16 elements only, no 5000-step bisection or full-gravity runs\n");
     printf("%9s %14s %14s %14s %8s\n", "elements", "omega_max", "2/omega_max", "bisection", "ratio");
-    for (int k = 0; k < 5; k++) {
+    for (int k = 0; k < n_sizes; k++) {
         char el[48];
         snprintf(el, sizeof el, "beam.elements=%d", ns[k]);
         const char *ov[] = {el};
@@ -48,7 +57,9 @@ int main(void)
         const double est = 2.0 / w;
         double lo = 0.5 * est, hi = 1.5 * est;
         ENSURE(run_explicit(&p, lo, 500, &r) == ANCF_OK);
-        ENSURE(run_explicit(&p, hi, 500, &r) == ANCF_ERR_DIVERGED);
+        ENSURE(run_explicit(&p, hi, 500, &r) == ANCF_ERR_BLOWUP);
+        ENSURE(r.blowup && r.steps > 0 && r.t > 0 && isfinite(r.e_end.total));
+        ENSURE(strstr(r.message, ancf_status_str(ANCF_ERR_BLOWUP)) != NULL);
         for (int it = 0; it < 12; it++) {
             const double mid = 0.5 * (lo + hi);
             if (run_explicit(&p, mid, 500, &r) == ANCF_OK) lo = mid;
@@ -58,7 +69,7 @@ int main(void)
         /* information: over 5000 steps (several swings for few elements) the usable explicit
            step can be smaller than the linear limit (nonlinear instability, not asserted) */
         double lo5 = 0.3 * est, hi5 = 1.5 * est;
-        for (int it = 0; it < 12; it++) {
+        for (int it = 0; it < (quick ? 0 : 12); it++) {
             const double mid = 0.5 * (lo5 + hi5);
             if (run_explicit(&p, mid, 5000, &r) == ANCF_OK) lo5 = mid;
             else hi5 = mid;
@@ -71,7 +82,7 @@ int main(void)
         const char *ovl[] = {el, "loads[0].value=[0, -9.81e-6]"};
         dyn_problem pl;
         if (!dyn_problem_load("flexible-pendulum.json", ovl, 2, &pl)) return 1;
-        ENSURE(run_explicit(&pl, 1.05 * est, 500, &r) == ANCF_ERR_DIVERGED);
+        ENSURE(run_explicit(&pl, 1.05 * est, 500, &r) == ANCF_ERR_BLOWUP);
         ENSURE(run_explicit(&pl, 0.95 * est, 500, &r) == ANCF_OK);
         for (int integ = ANCF_DYN_TRAPEZOIDAL; integ <= ANCF_DYN_GENERALIZED_ALPHA; integ++) {
             ancf_dynamic_options o = pl.opt;
@@ -92,6 +103,7 @@ int main(void)
                    r.completed ? "bounded" : "FAILED", r.max_drift / r.max_kinetic, r.max_rise / r.max_kinetic,
                    r.completed ? "" : ": ", r.message);
             /* full gravity: how far Newton gets (information for the README) */
+            if (quick) continue;
             ancf_dynamic_options og = p.opt;
             og.integrator = integ;
             og.rho_inf = 0.8;
