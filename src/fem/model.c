@@ -236,6 +236,9 @@ static ancf_status build_loads(ancf_model *m, char *err, size_t errlen)
 ancf_status ancf_model_build(const ancf_scene_def *def, ancf_model **out, char *err, size_t errlen)
 {
     *out = NULL;
+    if (def->elements < 1 && def->accuracy.given)
+        return fail(err, errlen, "beam.elements: left to the scene's accuracy key, which `run` (and the REPL's "
+                                 "load) sizes; give a fixed mesh here (--set beam.elements=N)");
     if (def->elements < 1) return fail(err, errlen, "beam.elements: expected an integer >= 1");
     if (def->geometry.type == ANCF_GEOM_CIRCLE && def->elements < 3)
         return fail(err, errlen, "beam.elements: a circle needs at least 3 elements");
