@@ -88,8 +88,14 @@ d = study("work-precision", f"{SCENES}/cantilever-tip-load.json", "--formulation
 prop, bs = d["curves"]
 reach = {t["error"]: t for t in prop["time_to_reach"]}
 # Table 1: 8 elements are 5.1e-5 m off, 16 elements 1.2e-6 m, 32 elements 3.9e-8 m
-check(reach[1e-4]["reached"] and reach[1e-4]["elements"] == 8, "work-precision: proposed reaches 1e-4 m at 8 elements")
-check(reach[1e-6]["reached"] and reach[1e-6]["elements"] == 32, "work-precision: proposed reaches 1e-6 m at 32 elements")
+# the cheapest run reaching a target is picked by its (noisy) time: any run at or above the
+# coarsest mesh that reaches it (8 resp. 32 elements) qualifies
+check(reach[1e-4]["reached"] and reach[1e-4]["elements"] >= 8, "work-precision: proposed reaches 1e-4 m (8+ elements)")
+check(reach[1e-6]["reached"] and reach[1e-6]["elements"] >= 32, "work-precision: proposed reaches 1e-6 m (32+ elements)")
+for t, n in ((1e-4, 8), (1e-6, 32)):
+    run = runs(prop)[reach[t]["elements"]]
+    check(run["error"] <= t and abs(run["time_s"] - reach[t]["time_s"]) == 0,
+          f"work-precision: the {t:g} run's own error {run['error']:.2e} is below it, its time is the one reported")
 check(all(r["time_s"] > 0 and r["repeats"] >= 1 for r in prop["runs"]), "work-precision: every run timed")
 check(not any(t["reached"] for t in bs["time_to_reach"]),
       "work-precision: Berzeri-Shabana reaches neither (levels off at 1.2e-3 m)")
