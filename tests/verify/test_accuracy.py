@@ -15,19 +15,14 @@ import os
 import shutil
 import subprocess
 import sys
+
+from verify_checks import check, finish
 import tempfile
 
 ANCF, SCENES = sys.argv[1], sys.argv[2]
-failures = 0
 tmp = tempfile.mkdtemp(prefix="ancf-accuracy-")
 atexit.register(shutil.rmtree, tmp, ignore_errors=True)
 
-
-def check(ok, what):
-    global failures
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures += 1
 
 
 def ancf(*args, expect=0):
@@ -145,4 +140,4 @@ out = ancf("run", accuracy_scene, "--set", "accuracy.tolerance=-1", expect=2)
 check(out.stderr.strip() == "--set accuracy.tolerance: expected a positive number, got -1",
       "--set accuracy.tolerance=-1 is rejected as --set")
 
-sys.exit(1 if failures else 0)
+finish()

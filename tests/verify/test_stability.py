@@ -11,17 +11,12 @@ import json
 import os
 import subprocess
 import sys
+
+from verify_checks import check, finish
 import tempfile
 
 ANCF, SCENES = sys.argv[1], sys.argv[2]
-failures = 0
 
-
-def check(ok, what):
-    global failures
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures += 1
 
 
 def stability(*args, expect=0):
@@ -84,5 +79,4 @@ check("static scene" in err, "an eigen scene is refused")
 err = stability(f"{SCENES}/flexible-pendulum.json", "--dt", "1e-3", expect=2)
 check("--dt" in err, "--dt is refused")
 
-print(f"{failures} failure(s)")
-sys.exit(1 if failures else 0)
+finish()

@@ -9,15 +9,10 @@ import math
 import subprocess
 import sys
 
+from verify_checks import check, finish
+
 ANCF, SCENES = sys.argv[1], sys.argv[2]
-failures = 0
 
-
-def check(ok, what):
-    global failures
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        failures += 1
 
 
 def study(*args):
@@ -100,5 +95,4 @@ check(all(r["time_s"] > 0 and r["repeats"] >= 1 for r in prop["runs"]), "work-pr
 check(not any(t["reached"] for t in bs["time_to_reach"]),
       "work-precision: Berzeri-Shabana reaches neither (levels off at 1.2e-3 m)")
 
-print(f"{failures} failure(s)")
-sys.exit(1 if failures else 0)
+finish()
