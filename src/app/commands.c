@@ -11,7 +11,7 @@ static const app_command k_commands[] = {
     {"reference", "reference [SCENE] [--set PATH=VALUE]... [--json] [--samples K]",
      "the built-in reference solution of the scene (extensible elastica for a cantilever with a tip force)",
      cmd_reference},
-    {"bench", "bench [--elements LIST] [--solvers LIST] [--steps LIST] [--repeat N]",
+    {"bench", "bench [--elements LIST] [--solvers LIST] [--steps LIST] [--threads LIST] [--repeat N]",
      "time the static solve of the cantilever per element count and linear solver", cmd_bench},
     {"render", "render [SCENE] --out DIR|FILE.png [--field N|M|strain|curvature|none] [--frames | --overlay K] "
                "[--steps K] [--mode K] [--time T] [--size WxH] [--range MIN:MAX] [--backend auto|osmesa|egl] [--png-level 0-9] "

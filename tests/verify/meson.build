@@ -44,6 +44,13 @@ test('eigen_solvers', executable('test_eigen_solvers', 'test_eigen_solvers.c',
 benchmark('ring-eigen', executable('bench_eigen', 'bench_eigen.c', dependencies: eigen_dep),
   timeout: 900)
 
+# parallel assembly (issue 9, Speed): 1 vs 2 threads per element count, break-even, full static
+# solve, pattern build
+benchmark('assembly-threads', executable('bench_assembly', 'bench_assembly.c',
+    c_args: ['-DSCENES_DIR="' + meson.project_source_root() / 'scenes' + '"'],
+    include_directories: test_inc, dependencies: [io_dep, solve_dep]),
+  timeout: 900)
+
 # speed against accuracy (issue 9): the convergence and work-precision studies of the CLI
 python3 = find_program('python3')
 test('studies', python3, args: [files('test_studies.py'), ancf_exe, meson.project_source_root() / 'scenes'],
