@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up a Debian 12 machine for ancf, builds it and runs it: `./build.sh run` (the default
-# scene) or `./build.sh test` (all test suites, plus unit and verify under ASan/UBSan and under
-# valgrind memcheck, and a bounded run of each fuzz target).
+# scene), `./build.sh test` (all test suites, plus unit and verify under ASan/UBSan and under
+# valgrind memcheck, and a bounded run of each fuzz target) or `./build.sh bench` (every
+# benchmark, recorded per machine in benchmark/results/).
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -115,8 +116,15 @@ test)
     echo "$PASSED passed, $FAILED failed"
     [ "$FAILED" -eq 0 ]
     ;;
+bench)
+    # every benchmark, one at a time, recorded in benchmark/results/MACHINE.md (run it on an
+    # otherwise idle machine)
+    install_packages
+    build build
+    ./benchmark/run.py build
+    ;;
 *)
-    echo "usage: ./build.sh run | test" >&2
+    echo "usage: ./build.sh run | test | bench" >&2
     exit 2
     ;;
 esac
